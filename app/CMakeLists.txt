@@ -1,0 +1,24 @@
+# Thin executables. Each subcommand of the CLI lives in its own cmd_*.cpp.
+add_executable(northseek-cli
+    cli/main.cpp cli/commands.h cli/cli_support.h cli/cli_support.cpp
+    cli/cmd_allan.cpp cli/cmd_analyze.cpp cli/cmd_plan.cpp cli/cmd_run.cpp cli/cmd_simulate.cpp cli/cmd_report.cpp)
+target_link_libraries(northseek-cli PRIVATE northseek_core northseek_resources northseek_widgets)
+northseek_target_warnings(northseek-cli)
+
+add_executable(northseek-sim sim/main.cpp)
+target_link_libraries(northseek-sim PRIVATE northseek_core northseek_resources)
+northseek_target_warnings(northseek-sim)
+
+add_executable(northseek WIN32 gui/main.cpp gui/main_window.h gui/main_window.cpp)
+target_link_libraries(northseek PRIVATE northseek_widgets northseek_core northseek_resources)
+northseek_target_warnings(northseek)
+
+# Translations embed as :/i18n/northseek_<lang>.qm. lupdate scans the GUI's, widgets' and core's sources.
+file(GLOB_RECURSE NORTHSEEK_TR_SOURCES CONFIGURE_DEPENDS
+     ${CMAKE_SOURCE_DIR}/app/gui/*.cpp ${CMAKE_SOURCE_DIR}/widgets/*.cpp ${CMAKE_SOURCE_DIR}/core/*.cpp)
+qt_add_translations(northseek
+    TS_FILES ${CMAKE_SOURCE_DIR}/translations/northseek_de.ts ${CMAKE_SOURCE_DIR}/translations/northseek_zh_CN.ts
+    SOURCES ${NORTHSEEK_TR_SOURCES}
+    LUPDATE_OPTIONS -no-obsolete -locations none)
+
+install(TARGETS northseek northseek-cli northseek-sim RUNTIME DESTINATION bin)

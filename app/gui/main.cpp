@@ -1,0 +1,92 @@
+// northseek: the bench operator's window.
+#include "app/gui/main_window.h"
+#include "core/version.h"
+#include "widgets/theme/theme.h"
+
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QIcon>
+#include <QLibraryInfo>
+#include <QLocale>
+#include <QSettings>
+#include <QTimer>
+#include <QTranslator>
+#include <cstdio>
+
+int main(int argc, char** argv) {
+    QApplication app(argc, argv);
+    QApplication::setApplicationName(QStringLiteral("NorthSeek"));
+    QApplication::setOrganizationName(QStringLiteral("NorthSeek"));
+    QApplication::setApplicationVersion(QString::fromLatin1(northseek::versionString()));
+    QApplication::setWindowIcon(QIcon(QStringLiteral(":/icons/northseek.svg")));
+
+    QCommandLineParser parser;
+    parser.setApplicationDescription(
+        QStringLiteral("NorthSeek: find true north with a MEMS gyroscope on a motorized turntable."));
+    parser.addHelpOption();
+    const QCommandLineOption versionOpt({QStringLiteral("v"), QStringLiteral("version")},
+                                        QStringLiteral("Show the version and git revision."));
+    const QCommandLineOption simulateOpt(QStringLiteral("simulate"), QStringLiteral("Use the simulated bench."));
+    const QCommandLineOption accelOpt(QStringLiteral("accel"),
+                                      QStringLiteral("Run the simulated bench X times faster than real time."),
+                                      QStringLiteral("X"), QStringLiteral("1"));
+    const QCommandLineOption planOpt(QStringLiteral("plan"), QStringLiteral("Load the plan from FILE."),
+                                     QStringLiteral("FILE"));
+    const QCommandLineOption autostartOpt(QStringLiteral("autostart"), QStringLiteral("Start the plan at once."));
+    const QCommandLineOption openOpt(QStringLiteral("open"), QStringLiteral("Open (replay) a recorded session."),
+                                     QStringLiteral("SESSION"));
+    const QCommandLineOption shotOpt(QStringLiteral("screenshot"), QStringLiteral("Save a PNG of the window to FILE."),
+                                     QStringLiteral("FILE"));
+    const QCommandLineOption shotAfterOpt(QStringLiteral("screenshot-after-s"),
+                                          QStringLiteral("Take the screenshot after S seconds (default 2)."),
+                                          QStringLiteral("S"), QStringLiteral("2"));
+    const QCommandLineOption quitAfterShotOpt(QStringLiteral("quit-after-screenshot"),
+                                              QStringLiteral("Quit once the screenshot is saved."));
+    const QCommandLineOption langOpt(QStringLiteral("lang"),
+                                     QStringLiteral("User-interface language (en, de, zh_CN); default: the system's."),
+                                     QStringLiteral("CODE"));
+    const QCommandLineOption themeOpt(QStringLiteral("theme"), QStringLiteral("system, light or dark."),
+                                      QStringLiteral("NAME"));
+    parser.addOptions({versionOpt, simulateOpt, accelOpt, planOpt, autostartOpt, openOpt, shotOpt, shotAfterOpt,
+                       quitAfterShotOpt, langOpt, themeOpt});
+    parser.process(app);
+
+    if (parser.isSet(versionOpt)) {
+        std::printf("%s\n", northseek::versionLine("northseek").c_str());
+        return 0;
+    }
+
+    QSettings settings;
+    const QString lang = parser.isSet(langOpt) ? parser.value(langOpt)
+                                               : settings.value(QStringLiteral("ui/language")).toString();
+    QTranslator translator;
+    const QLocale locale = lang.isEmpty() ? QLocale::system() : QLocale(lang);
+    if (translator.load(locale, QStringLiteral("northseek"), QStringLiteral("_"), QStringLiteral(":/i18n")))
+        QApplication::installTranslator(&translator);
+    QTranslator qtTranslator;
+    if (qtTranslator.load(locale, QStringLiteral("qtbase"), QStringLiteral("_"),
+                          QLibraryInfo::path(QLibraryInfo::TranslationsPath)))
+        QApplication::installTranslator(&qtTranslator);
+
+    const QString themeName = parser.isSet(themeOpt) ? parser.value(themeOpt)
+                                                     : settings.value(QStringLiteral("ui/theme")).toString();
+    northseek::widgets::applyTheme(app, northseek::widgets::themeFromString(themeName));
+
+    MainWindow window;
+    window.show();
+
+    if (parser.isSet(shotOpt)) {
+        bool ok = false;
+        const double after = parser.value(shotAfterOpt).toDouble(&ok);
+        const QString file = parser.value(shotOpt);
+        const bool quit = parser.isSet(quitAfterShotOpt);
+        QTimer::singleShot(static_cast<int>((ok ? after : 2.0) * 1000.0), &window, [&window, file, quit] {
+            const bool saved = window.saveScreenshot(file);
+            std::fprintf(saved ? stdout : stderr, "northseek: %s %s\n", saved ? "screenshot saved to" : "could not write",
+                         qPrintable(file));
+            if (quit)
+                QApplication::exit(saved ? 0 : 1);
+        });
+    }
+    return QApplication::exec();
+}

@@ -1,0 +1,36 @@
+#pragma once
+// What every north-finding estimator returns (METHOD.md section 3). Nothing reports a heading without a sigma.
+// Field names follow the `analyze` JSON of ARCHITECTURE.md. Extend, don't rename: the experiment engine, the GUI
+// and the report read these.
+#include <string>
+#include <vector>
+
+namespace northseek {
+
+struct PositionMean {
+    double table_deg = 0.0;
+    double mean_rate_dps = 0.0;
+    double sem_dps = 0.0;       // standard error of the mean, deg/s
+    long samples = 0;
+    double t_mid_s = 0.0;       // mid-time of the dwell on the gyro clock, s (drift terms use it)
+    double residual_dps = 0.0;  // mean minus the fitted model at this position
+};
+
+struct HeadingEstimate {
+    std::string method;                 // "fit" | "two-position" | "four-position" | "kalman" | "continuous"
+    bool valid = false;                 // false: `error` says why (no heading is reported then)
+    std::string error;
+    double heading_deg = 0.0;           // [0, 360)
+    double sigma_deg = 0.0;             // 1-sigma
+    double ci95_low_deg = 0.0;          // 95 % interval, may wrap (low > high across north)
+    double ci95_high_deg = 0.0;
+    double amplitude_dps = 0.0;         // sqrt(c^2 + s^2)
+    double amplitude_sigma_dps = 0.0;
+    double latitude_from_amplitude_deg = 0.0; // acos(amplitude / omega_e); NaN when amplitude > omega_e
+    double bias_dps = 0.0;
+    double total_time_s = 0.0;          // dwell (or rotation) time that went into the estimate
+    std::vector<PositionMean> positions;
+    std::vector<std::string> diagnostics; // sentences a user can act on
+};
+
+} // namespace northseek

@@ -1,0 +1,1 @@
+northseek_add_rooms(codecs emulators drivers transport)

@@ -1,0 +1,1 @@
+northseek_add_qtest(tst_codecs SOURCES tst_checksums.cpp LIBS northseek_codecs)

@@ -1,0 +1,6 @@
+# widgets/: QtWidgets + QCustomPlot. qcustomplot.h is included from .cpp files only (it is ~7,700 lines).
+add_library(northseek_widgets STATIC theme/theme.h theme/theme.cpp)
+target_include_directories(northseek_widgets PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(northseek_widgets PUBLIC northseek_core Qt6::Widgets Qt6::PrintSupport Qt6::Svg
+                                        PRIVATE QCustomPlotQt6::QCustomPlotQt6)
+northseek_target_warnings(northseek_widgets)
