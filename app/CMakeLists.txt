@@ -2,7 +2,8 @@
 add_executable(northseek-cli
     cli/main.cpp cli/commands.h cli/cli_support.h cli/cli_support.cpp
     cli/cmd_allan.cpp cli/cmd_analyze.cpp cli/cmd_plan.cpp cli/cmd_run.cpp cli/cmd_simulate.cpp cli/cmd_report.cpp)
-target_link_libraries(northseek-cli PRIVATE northseek_core northseek_resources northseek_widgets)
+target_link_libraries(northseek-cli PRIVATE northseek_core northseek_resources northseek_widgets
+                                           $<TARGET_NAME_IF_EXISTS:northseek_report>)
 northseek_target_warnings(northseek-cli)
 
 add_executable(northseek-sim sim/main.cpp)

@@ -4,3 +4,6 @@ target_include_directories(northseek_widgets PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(northseek_widgets PUBLIC northseek_core Qt6::Widgets Qt6::PrintSupport Qt6::Svg
                                         PRIVATE QCustomPlotQt6::QCustomPlotQt6)
 northseek_target_warnings(northseek_widgets)
+
+# The report writer is its own library (widgets/report), used by the GUI and by `northseek-cli report`.
+northseek_add_rooms(report)

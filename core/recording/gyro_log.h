@@ -1,0 +1,40 @@
+#pragma once
+// The gyro log CSV of ARCHITECTURE.md, read fast (std::from_chars over a mapped file, no iostreams) and written
+// by the recorder. `#` lines are metadata (`# latitude_deg: 29.5`), then a header row, then rows with columns
+// t_s, rate_dps [, table_deg, temp_c, phase, position]. A single unnamed column is a static recording.
+#include "core/math/sample.h"
+
+#include <functional>
+#include <map>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace northseek::recording {
+
+struct GyroLog {
+    std::string path;                               // the file actually read (samples.csv inside a session)
+    std::map<std::string, std::string> metadata;    // from `# key: value` lines (and session.json, for a session)
+    std::vector<Sample> samples;                    // seq = row index
+    bool hasTime = false, hasTable = false, hasTemp = false, hasPhase = false, hasPosition = false;
+    double tau0_s = 0.0;                            // sample interval: from t_s, or 1 / rate_hz
+};
+
+struct ReadOptions {
+    double rateHz = 0.0;                   // required when the file has no t_s column
+    std::string rateColumn = "rate_dps";   // which column holds the rate (a lone unnamed column is always it)
+    bool allowNonUniform = false;          // otherwise non-uniform t_s is an error
+    std::function<void(double fraction)> progress; // called now and then on long reads (0..1)
+};
+
+struct LogError {
+    std::string message;                   // "FILE:LINE: problem", one line, for the user
+};
+
+// Reads a gyro log CSV, or a session folder (its samples.csv, with latitude etc. from session.json).
+std::variant<GyroLog, LogError> readGyroLog(const std::string& path, const ReadOptions& options = {});
+
+// Numeric metadata helper: metadata "latitude_deg" -> 29.5; NaN when absent or not a number.
+double metadataNumber(const GyroLog& log, const std::string& key);
+
+} // namespace northseek::recording
