@@ -1,4 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
+# Parallel work: read CONTRIBUTING.md (own build dir, commit only your own paths with `git commit -- <paths>`).
 project(NorthSeek VERSION 0.1.0 DESCRIPTION "North finding with a MEMS gyroscope on a turntable" LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 17)
