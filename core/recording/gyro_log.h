@@ -29,6 +29,9 @@ struct ReadOptions {
 
 struct LogError {
     std::string message;                   // "FILE:LINE: problem", one line, for the user
+    std::string file;                      // its parts, for callers that lay the message out themselves
+    long line = 0;                         // 1-based; 0 when the problem is not on one line (missing file)
+    std::string problem;
 };
 
 // Reads a gyro log CSV, or a session folder (its samples.csv, with latitude etc. from session.json).
@@ -36,5 +39,8 @@ std::variant<GyroLog, LogError> readGyroLog(const std::string& path, const ReadO
 
 // Numeric metadata helper: metadata "latitude_deg" -> 29.5; NaN when absent or not a number.
 double metadataNumber(const GyroLog& log, const std::string& key);
+
+// The rate column as a plain array (what the Allan engine takes).
+std::vector<double> rates(const GyroLog& log);
 
 } // namespace northseek::recording
