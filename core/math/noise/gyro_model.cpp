@@ -1,0 +1,89 @@
+#include "core/math/noise/gyro_model.h"
+#include "core/math/units.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace northseek::noise {
+
+namespace {
+std::uint64_t subSeed(std::uint64_t seed, std::uint64_t stream) {
+    std::uint64_t s = seed ^ (stream * 0xD1B54A32D192ED03ull);
+    return splitMix64(s);
+}
+} // namespace
+
+GyroModel::GyroModel(const SensorSpec& spec, double heading_deg, double latitude_deg, std::uint64_t seed)
+    : spec_(spec), heading_deg_(heading_deg), latitude_deg_(latitude_deg),
+      white_sigma_sqrt_s_(units::degPerSqrtHToDegPerSqrtS(spec.noise.arw_deg_per_sqrt_h)),
+      rrw_dps_per_sqrt_s_(units::degPerHPerSqrtHToDegPerSPerSqrtS(spec.noise.rrw_deg_per_h_per_sqrt_h)),
+      ramp_dps2_(units::degPerH2ToDegPerS2(spec.noise.rate_ramp_deg_per_h2)),
+      quant_deg_(spec.noise.quantization_deg), white_rng_(subSeed(seed, 1)), flicker_rng_(subSeed(seed, 2)),
+      rrw_rng_(subSeed(seed, 3)), quant_rng_(subSeed(seed, 4)) {
+    const double floor =
+        biasInstabilityFloorFactor * units::degPerHToDegPerS(spec.noise.bias_instability_deg_per_h);
+    if (floor > 0.0)
+        flicker_ = FlickerBank(designFlickerBank(floor, spec.flicker_tau_min_s, spec.flicker_tau_max_s),
+                               flicker_rng_);
+    // Quantization noise is white in angle with rms Q (IEEE Std 952: Q^2 = S^2 / 12 for a step S), so
+    // uniform.
+    last_quant_err_deg_ = quant_deg_ * std::sqrt(12.0) * (quant_rng_.uniform() - 0.5);
+}
+
+double GyroModel::temperatureC(double t) const {
+    const TemperatureProfile& p = spec_.temperature;
+    return p.final_c + (p.start_c - p.final_c) * std::exp(-t / p.warmup_tau_s) +
+           p.slow_amplitude_c * std::sin(2.0 * units::pi * t / p.slow_period_s);
+}
+
+// Axis elevation above the local horizontal: misalignment out of the table plane plus the table plane's tilt
+// seen along the axis azimuth. The Earth-rate vector (north, east, up) = omega_e (cos phi, 0, sin phi), so
+//   w = omega_e (cos phi cos(eps) cos(az) + sin phi sin(eps)),   az = psi + theta.
+double GyroModel::earthRateDps(double table_deg) const {
+    const double az = units::degToRad(heading_deg_ + table_deg);
+    const double phi = units::degToRad(latitude_deg_);
+    const double eps =
+        units::degToRad(spec_.misalignment_deg) +
+        units::degToRad(spec_.tilt_deg) * std::cos(az - units::degToRad(spec_.tilt_azimuth_deg));
+    return units::earthRateDegPerS *
+           (std::cos(phi) * std::cos(eps) * std::cos(az) + std::sin(phi) * std::sin(eps));
+}
+
+double GyroModel::rateAt(double t, double table_deg, double table_rate_dps) {
+    double dt = 1.0 / spec_.rate_hz;
+    if (started_ && t > last_t_)
+        dt = t - last_t_;
+    started_ = true;
+    last_t_ = t;
+
+    GyroTruth g;
+    g.temperature_c = temperatureC(t);
+    g.earth_dps = earthRateDps(table_deg);
+    // Table rotation is clockwise from above (about -up); an axis raised by delta sees -sin(delta) of it.
+    g.table_leak_dps = -std::sin(units::degToRad(spec_.misalignment_deg)) * table_rate_dps;
+
+    if (rrw_dps_per_sqrt_s_ > 0.0)
+        rrw_state_ += rrw_dps_per_sqrt_s_ * std::sqrt(dt) * rrw_rng_.gaussian();
+    const double flicker = flicker_.step(dt, flicker_rng_);
+    g.bias_dps = spec_.bias_dps +
+                 spec_.bias_temp_coeff_dps_per_c * (g.temperature_c - spec_.temperature.start_c) + flicker +
+                 rrw_state_ + ramp_dps2_ * t;
+    g.white_dps =
+        white_sigma_sqrt_s_ > 0.0 ? white_sigma_sqrt_s_ / std::sqrt(dt) * white_rng_.gaussian() : 0.0;
+    if (quant_deg_ > 0.0) {
+        const double e = quant_deg_ * std::sqrt(12.0) * (quant_rng_.uniform() - 0.5);
+        g.quantization_dps = (e - last_quant_err_deg_) / dt;
+        last_quant_err_deg_ = e;
+    }
+    truth_ = g;
+
+    double out = (1.0 + spec_.scale_factor_ppm * 1e-6) * (g.earth_dps + g.table_leak_dps) + g.bias_dps +
+                 g.white_dps + g.quantization_dps;
+    if (spec_.range_dps > 0.0)
+        out = std::clamp(out, -spec_.range_dps, spec_.range_dps);
+    if (spec_.lsb_dps > 0.0)
+        out = std::round(out / spec_.lsb_dps) * spec_.lsb_dps;
+    return out;
+}
+
+} // namespace northseek::noise

@@ -1,0 +1,60 @@
+#pragma once
+// The simulated gyro: what the sensitive (X) axis of a SensorSpec reads on a turntable at a given heading and
+// latitude. Deterministic for a seed. Conventions of METHOD.md section 1: heading psi = azimuth of the
+// sensitive axis at table 0, table angle theta clockwise from above, so the axis points at psi + theta.
+#include "core/math/noise/noise_processes.h"
+#include "core/math/noise/random.h"
+#include "core/math/noise/sensor_spec.h"
+
+#include <cstdint>
+
+namespace northseek::noise {
+
+// The parts of one sample, for tests and for "truth" columns in simulated logs (all deg/s).
+struct GyroTruth {
+    double earth_dps = 0.0;      // Earth rate on the axis, including tilt / misalignment leakage of it
+    double table_leak_dps = 0.0; // table rotation seen through misalignment
+    double bias_dps = 0.0;       // constant + temperature + bias instability + RRW + rate ramp
+    double white_dps = 0.0;      // ARW sample
+    double quantization_dps = 0.0;
+    double temperature_c = 0.0;
+};
+
+class GyroModel {
+public:
+    GyroModel(const SensorSpec& spec, double heading_deg, double latitude_deg, std::uint64_t seed);
+
+    // The next output sample at simulated time t_s (call once per sample interval, in increasing time; the
+    // noise processes advance by the time since the previous call, 1 / rate_hz before the first). table_deg
+    // is the true table angle, table_rate_dps its rate.
+    double rateAt(double t_s, double table_deg, double table_rate_dps);
+
+    // Sensor temperature at t_s (the profile of the spec; deterministic).
+    double temperatureC(double t_s) const;
+
+    // Noise-free Earth-rate reading at a table angle: A cos(psi + theta) plus the tilt/misalignment leakage
+    // of the Earth rate (no bias, no scale factor).
+    double earthRateDps(double table_deg) const;
+
+    const GyroTruth& lastTruth() const { return truth_; }
+    const SensorSpec& spec() const { return spec_; }
+    double headingDeg() const { return heading_deg_; }
+    double latitudeDeg() const { return latitude_deg_; }
+
+private:
+    SensorSpec spec_;
+    double heading_deg_, latitude_deg_;
+    double white_sigma_sqrt_s_; // N in deg/sqrt(s): sample sigma = N / sqrt(dt)
+    double rrw_dps_per_sqrt_s_; // K
+    double ramp_dps2_;          // R
+    double quant_deg_;          // Q
+    Random white_rng_, flicker_rng_, rrw_rng_, quant_rng_;
+    FlickerBank flicker_;
+    double rrw_state_ = 0.0;
+    double last_quant_err_deg_ = 0.0;
+    double last_t_ = 0.0;
+    bool started_ = false;
+    GyroTruth truth_;
+};
+
+} // namespace northseek::noise

@@ -1,0 +1,52 @@
+#pragma once
+// Everything the simulator needs to know about one gyro (its sensitive X axis), in datasheet units.
+// Presets follow METHOD.md section 6; anything else comes from a JSON sensor file
+// (core/io/emulators/sensor_file.h).
+#include "core/math/noise_model.h"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace northseek {
+
+// Sensor temperature: warm-up exponential from start_c towards final_c plus a slow sinusoidal variation,
+//   T(t) = final + (start - final) exp(-t / warmup_tau) + slow_amplitude sin(2 pi t / slow_period).
+struct TemperatureProfile {
+    double start_c = 25.0;
+    double final_c = 25.0;
+    double warmup_tau_s = 600.0;
+    double slow_amplitude_c = 0.0;
+    double slow_period_s = 3600.0;
+};
+
+struct SensorSpec {
+    std::string name;
+    NoiseModel noise;              // ARW, bias instability, RRW, quantization (angle, deg), rate ramp
+    double rate_hz = 100.0;        // output data rate
+    double lsb_dps = 0.0;          // output resolution; 0: continuous (float output)
+    double range_dps = 0.0;        // output saturates at +-range; 0: unlimited
+    double bias_dps = 0.0;         // constant (turn-on) bias
+    double scale_factor_ppm = 0.0; // scale-factor error: output = (1 + ppm 1e-6) * true rate
+    double misalignment_deg =
+        0.0;               // sensitive axis out of the table plane: table rotation leaks in by sin(this)
+    double tilt_deg = 0.0; // table axis off vertical: vertical Earth rate leaks in (METHOD.md section 2)
+    double tilt_azimuth_deg = 0.0; // azimuth towards which the table plane rises
+    TemperatureProfile temperature;
+    double bias_temp_coeff_dps_per_c = 0.0; // bias drift per deg C away from temperature.start_c
+    // Band over which the bias-instability (flicker) floor is flat; outside it the Gauss-Markov bank rolls
+    // off.
+    double flicker_tau_min_s = 1.0;
+    double flicker_tau_max_s = 1.0e5;
+};
+
+// `scc1300` (the paper's SCC1300-D02), `adis16495` (ADIS16495-1), `fog` (tactical FOG class). Presets carry
+// the datasheet noise, resolution and range; the rig-dependent terms (scale factor, misalignment, tilt,
+// temperature coefficient, constant bias) are zero so estimator tests see only what they set themselves.
+std::optional<SensorSpec> sensorPreset(const std::string& name);
+std::vector<std::string> sensorPresetNames();
+
+// Empty when the spec can be simulated, else a one-line reason ("rate_hz must be > 0").
+std::string validateSensorSpec(const SensorSpec& spec);
+
+} // namespace northseek
