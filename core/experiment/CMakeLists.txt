@@ -1,0 +1,7 @@
+# core/experiment: plans (JSON), the sequencer state machine, the experiment facade (bench -> sequencer ->
+# recorder + live estimator) and replay. QtCore only.
+add_library(northseek_experiment STATIC
+    plan.h plan.cpp event.h sequencer.h sequencer.cpp)
+target_include_directories(northseek_experiment PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(northseek_experiment PUBLIC northseek_recording northseek_math Qt6::Core)
+northseek_target_warnings(northseek_experiment)

@@ -1,0 +1,25 @@
+#pragma once
+// Reading a session folder back: session.json and events.csv here; samples.csv through readGyroLog
+// (core/recording/gyro_log.h), which understands session folders. Tolerates what a crash leaves behind: a
+// last line without its newline is ignored, a session.json still saying "running" is reported as such.
+#include "core/experiment/event.h"
+
+#include <QJsonObject>
+#include <QString>
+#include <QVector>
+
+namespace northseek::recording {
+
+struct SessionInfo {
+    QJsonObject json; // session.json as written
+    QString state;    // "running" (still running, or the process died), "done", "failed", "aborted"
+    double latitudeDeg = 0.0;
+    bool complete = false; // the writer closed it (state is not "running")
+};
+
+bool isSessionDir(const QString& path); // a folder with session.json and samples.csv
+bool readSessionInfo(const QString& dir, SessionInfo* out, QString* error);
+// events.csv; complete rows only. Error on a malformed complete row ("events.csv:12: ...").
+bool readSessionEvents(const QString& dir, QVector<experiment::Event>* out, QString* error);
+
+} // namespace northseek::recording

@@ -1,0 +1,74 @@
+#pragma once
+// The crash-safe session folder (ARCHITECTURE.md): session.json (replaced atomically), samples.csv (gyro log
+// CSV, append-only), events.csv (append-only). A writer thread formats and appends what was queued at least
+// every 250 ms, each batch one write(2) to the kernel, so a crash or kill -9 loses at most the last quarter
+// second and every complete row stays readable. Numbers are written in their shortest round-trip form:
+// reading the file back gives bit-identical doubles, so re-analysis equals the live analysis.
+#include "core/experiment/event.h"
+#include "core/math/sample.h"
+
+#include <QJsonObject>
+#include <QString>
+#include <QVector>
+
+#include <memory>
+#include <utility>
+#include <vector>
+
+namespace northseek::recording {
+
+inline constexpr const char* kSessionJson = "session.json";
+inline constexpr const char* kSamplesCsv = "samples.csv";
+inline constexpr const char* kEventsCsv = "events.csv";
+
+// Header row of samples.csv and events.csv.
+inline constexpr const char* kSamplesHeader = "t_s,rate_dps,table_deg,temp_c,phase,position";
+inline constexpr const char* kEventsHeader = "t_s,host_time,kind,position,message";
+
+// One samples.csv row without the newline: NaN table/temperature are empty fields, position -1 is empty.
+void appendSampleRow(QByteArray& out, const Sample& s);
+// One events.csv row without the newline (message quoted as CSV needs).
+void appendEventRow(QByteArray& out, const experiment::Event& e);
+
+struct SessionWriterStats {
+    qint64 samples = 0; // rows handed to the kernel
+    qint64 events = 0;
+    qint64 writes = 0; // write batches
+};
+
+class SessionWriter {
+public:
+    SessionWriter();
+    ~SessionWriter(); // closes (flushes everything queued) if still open
+    SessionWriter(const SessionWriter&) = delete;
+    SessionWriter& operator=(const SessionWriter&) = delete;
+
+    // Creates `dir` (must not already hold a session), writes session.json and the CSV headers. `metadata`
+    // becomes `# key: value` lines at the top of samples.csv (e.g. {"latitude_deg", "29.5"}).
+    bool open(const QString& dir, const QJsonObject& session,
+              const std::vector<std::pair<QString, QString>>& metadata, QString* error);
+    bool isOpen() const;
+    QString dir() const;
+
+    // Thread-safe and non-blocking: queue for the writer thread.
+    void append(const QVector<Sample>& samples);
+    void append(const experiment::Event& event);
+    // Replace session.json (atomically, QSaveFile) with `session` on the writer thread.
+    void updateSession(const QJsonObject& session);
+
+    // Flushes what is queued, writes the last session.json, stops the thread. Returns false (and the first
+    // write error) if anything could not be written.
+    bool close(QString* error = nullptr);
+    // The first write error so far ("samples.csv: No space left on device"); empty while all is well.
+    QString error() const;
+    SessionWriterStats stats() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> d;
+};
+
+// A fresh session folder name under `parent`: "YYYYMMDD-HHMMSS[-n]" (host local time), not yet existing.
+QString newSessionDirName(const QString& parent);
+
+} // namespace northseek::recording

@@ -1,0 +1,9 @@
+# The experiment engine and the session files it records (core/experiment, core/recording/session_*).
+northseek_add_qtest(tst_plan SOURCES tst_plan.cpp LIBS northseek_experiment northseek_resources)
+
+add_executable(session_writer_child session_writer_child.cpp)
+target_link_libraries(session_writer_child PRIVATE northseek_recording Qt6::Core)
+northseek_target_warnings(session_writer_child)
+northseek_add_qtest(tst_session SOURCES tst_session.cpp LIBS northseek_recording)
+target_compile_definitions(tst_session PRIVATE NORTHSEEK_WRITER_CHILD="$<TARGET_FILE:session_writer_child>")
+add_dependencies(tst_session session_writer_child)

@@ -1,0 +1,290 @@
+// The crash-safe session files: exact round trip of every number, events with awkward text, atomic
+// session.json, keeping up with 1 kHz, and what a kill -9 leaves behind.
+#include "core/recording/session_reader.h"
+#include "core/recording/session_writer.h"
+
+#include <QDir>
+#include <QFile>
+#include <QJsonDocument>
+#include <QProcess>
+#include <QRandomGenerator>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <charconv>
+#include <cmath>
+#include <csignal>
+#include <random>
+
+using namespace northseek;
+using namespace northseek::recording;
+
+namespace {
+
+struct Table {
+    QStringList meta;
+    QList<QByteArray> header;
+    std::vector<Sample> rows;
+    bool lastLineComplete = true;
+};
+
+double field(const QByteArray& f) {
+    if (f.isEmpty())
+        return std::nan("");
+    double v = 0;
+    const auto r = std::from_chars(f.constData(), f.constData() + f.size(), v);
+    if (r.ec != std::errc() || r.ptr != f.constData() + f.size())
+        throw std::runtime_error("bad number " + f.toStdString());
+    return v;
+}
+
+// An independent reader of the samples.csv contract (ARCHITECTURE.md), strict on every complete line.
+Table readSamples(const QString& path) {
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly))
+        throw std::runtime_error("cannot open");
+    const QByteArray all = f.readAll();
+    Table t;
+    t.lastLineComplete = all.isEmpty() || all.endsWith('\n');
+    const QList<QByteArray> lines = all.left(all.lastIndexOf('\n') + 1).split('\n');
+    for (const QByteArray& line : lines) {
+        if (line.isEmpty())
+            continue;
+        if (line.startsWith('#')) {
+            t.meta << QString::fromUtf8(line);
+            continue;
+        }
+        if (t.header.isEmpty()) {
+            t.header = line.split(',');
+            continue;
+        }
+        const QList<QByteArray> f6 = line.split(',');
+        if (f6.size() != 6)
+            throw std::runtime_error("row with " + std::to_string(f6.size()) +
+                                     " fields: " + line.toStdString());
+        Sample s;
+        s.t_s = field(f6[0]);
+        s.rate_dps = field(f6[1]);
+        s.table_deg = field(f6[2]);
+        s.temp_c = field(f6[3]);
+        s.phase = parsePhase(std::string_view(f6[4].constData(), static_cast<size_t>(f6[4].size())));
+        s.position = f6[5].isEmpty() ? -1 : f6[5].toInt();
+        t.rows.push_back(s);
+    }
+    return t;
+}
+
+bool sameBits(double a, double b) {
+    return (std::isnan(a) && std::isnan(b)) || a == b;
+}
+
+} // namespace
+
+class TestSession : public QObject {
+    Q_OBJECT
+private slots:
+    void roundTripIsExact() {
+        QTemporaryDir tmp;
+        const QString dir = tmp.filePath("s1");
+        std::mt19937_64 rng(7);
+        std::normal_distribution<double> noise(0.0, 0.06);
+        QVector<Sample> in;
+        for (int i = 0; i < 20000; ++i) {
+            Sample s;
+            s.t_s = i * 0.01 + 1e-9 * (i % 7);
+            s.rate_dps = 0.0036 * std::cos(0.3 + i * 1e-3) + noise(rng);
+            s.table_deg = (i % 3 == 0) ? std::nan("") : 10.0 * (i / 500);
+            s.temp_c = (i % 5 == 0) ? std::nan("") : 25.0 + noise(rng);
+            s.phase = static_cast<Phase>(i % 4);
+            s.position = (i % 11 == 0) ? -1 : i / 500;
+            in.append(s);
+        }
+        in[5].rate_dps = 1e-300;
+        in[6].rate_dps = -123456789.123456789;
+        in[7].rate_dps = 5e-324; // denormal
+        SessionWriter w;
+        QString error;
+        QVERIFY2(
+            w.open(dir, QJsonObject{{"state", "running"}}, {{"latitude_deg", "29.5"}, {"plan", "x"}}, &error),
+            qPrintable(error));
+        for (int i = 0; i < in.size(); i += 777)
+            w.append(in.mid(i, 777));
+        QVERIFY2(w.close(&error), qPrintable(error));
+        QCOMPARE(w.stats().samples, qint64(in.size()));
+
+        const Table t = readSamples(QDir(dir).filePath(kSamplesCsv));
+        QCOMPARE(t.meta, QStringList({"# latitude_deg: 29.5", "# plan: x"}));
+        QCOMPARE(t.header, QByteArray(kSamplesHeader).split(','));
+        QCOMPARE(t.rows.size(), size_t(in.size()));
+        for (size_t i = 0; i < t.rows.size(); ++i) {
+            const Sample& a = in[static_cast<qsizetype>(i)];
+            const Sample& b = t.rows[i];
+            QVERIFY2(sameBits(a.t_s, b.t_s) && sameBits(a.rate_dps, b.rate_dps) &&
+                         sameBits(a.table_deg, b.table_deg) && sameBits(a.temp_c, b.temp_c) &&
+                         a.phase == b.phase && a.position == b.position,
+                     qPrintable(QStringLiteral("row %1 differs").arg(i)));
+        }
+    }
+
+    void eventsRoundTrip() {
+        QTemporaryDir tmp;
+        const QString dir = tmp.filePath("s2");
+        SessionWriter w;
+        QString error;
+        QVERIFY(w.open(dir, QJsonObject{{"state", "running"}}, {}, &error));
+        QVector<experiment::Event> in;
+        const QStringList messages{"plain",
+                                   "with, comma",
+                                   "with \"quotes\", and comma",
+                                   "multi\nline",
+                                   "",
+                                   QString::fromUtf8("Grad ° and 北")};
+        for (int i = 0; i < messages.size(); ++i) {
+            experiment::Event e;
+            e.t_s = i == 0 ? std::nan("") : 0.1 * i;
+            e.host_ms = 1765700000000LL + i * 1001;
+            e.kind = i % 2 ? "fault" : "state";
+            e.position = i - 1;
+            e.message = messages[i];
+            in.append(e);
+            w.append(e);
+        }
+        QVERIFY(w.close(&error));
+        QVector<experiment::Event> out;
+        QVERIFY2(readSessionEvents(dir, &out, &error), qPrintable(error));
+        QCOMPARE(out.size(), in.size());
+        for (int i = 0; i < in.size(); ++i) {
+            QVERIFY(sameBits(out[i].t_s, in[i].t_s));
+            QCOMPARE(out[i].host_ms, in[i].host_ms);
+            QCOMPARE(out[i].kind, in[i].kind);
+            QCOMPARE(out[i].position, in[i].position);
+            QCOMPARE(out[i].message, QString(in[i].message).replace('\n', ' '));
+        }
+    }
+
+    void sessionJsonReplacedAtomically() {
+        QTemporaryDir tmp;
+        const QString dir = tmp.filePath("s3");
+        SessionWriter w;
+        QString error;
+        QVERIFY(w.open(dir, QJsonObject{{"state", "running"}, {"latitude_deg", 29.5}}, {}, &error));
+        SessionInfo info;
+        QVERIFY2(readSessionInfo(dir, &info, &error), qPrintable(error));
+        QCOMPARE(info.state, QStringLiteral("running"));
+        QVERIFY(!info.complete);
+        QCOMPARE(info.latitudeDeg, 29.5);
+        w.updateSession(QJsonObject{{"state", "done"}, {"latitude_deg", 29.5}, {"notes", "n"}});
+        QVERIFY(w.close(&error));
+        QVERIFY(readSessionInfo(dir, &info, &error));
+        QCOMPARE(info.state, QStringLiteral("done"));
+        QVERIFY(info.complete);
+        QVERIFY(isSessionDir(dir));
+        // Nothing but the three files: QSaveFile left no temporary behind.
+        QCOMPARE(QDir(dir).entryList(QDir::Files, QDir::Name),
+                 QStringList({"events.csv", "samples.csv", "session.json"}));
+    }
+
+    void refusesExistingSessionAndBadFolder() {
+        QTemporaryDir tmp;
+        const QString dir = tmp.filePath("s4");
+        QString error;
+        {
+            SessionWriter w;
+            QVERIFY(w.open(dir, QJsonObject{}, {}, &error));
+        }
+        SessionWriter again;
+        QVERIFY(!again.open(dir, QJsonObject{}, {}, &error));
+        QVERIFY2(error.contains("already holds a session"), qPrintable(error));
+        QFile blocker(tmp.filePath("file"));
+        QVERIFY(blocker.open(QIODevice::WriteOnly));
+        blocker.close();
+        SessionWriter bad;
+        QVERIFY(!bad.open(tmp.filePath("file/sub"), QJsonObject{}, {}, &error));
+        QVERIFY2(error.contains("cannot create session folder"), qPrintable(error));
+    }
+
+    // The writer thread hands what was queued to the kernel within its 250 ms period, at 1 kHz and well
+    // beyond.
+    void keepsUpWithOneKilohertz() {
+        QTemporaryDir tmp;
+        SessionWriter w;
+        QString error;
+        QVERIFY(w.open(tmp.filePath("s5"), QJsonObject{}, {}, &error));
+        QElapsedTimer clock;
+        clock.start();
+        qint64 appended = 0;
+        qint64 worstLag = 0;
+        while (clock.elapsed() < 1500) {
+            QVector<Sample> batch(33); // a 30 Hz batch of a 1 kHz gyro
+            for (Sample& s : batch)
+                s.t_s = 1e-3 * static_cast<double>(appended++);
+            w.append(batch);
+            QTest::qWait(33);
+            if (clock.elapsed() > 600) // after the first periods, at most ~300 ms worth may be in flight
+                worstLag = std::max(worstLag, appended - w.stats().samples);
+        }
+        QVERIFY(w.close(&error));
+        QCOMPARE(w.stats().samples, appended);
+        QVERIFY2(worstLag <= 500, qPrintable(QStringLiteral("lag %1 samples").arg(worstLag)));
+    }
+
+    // kill -9 a process in the middle of recording 1 kHz: every complete row intact and in order, at most the
+    // last second missing (the child reports what it had handed to the writer), events and session.json
+    // readable.
+    void survivesKillMinus9() {
+        QTemporaryDir tmp;
+        const QString dir = tmp.filePath("killed");
+        QProcess child;
+        child.start(QStringLiteral(NORTHSEEK_WRITER_CHILD), {dir});
+        QVERIFY(child.waitForStarted());
+        QElapsedTimer clock;
+        clock.start();
+        QByteArray lastLine;
+        QByteArray buffer;
+        const int killAfterMs = 1500 + QRandomGenerator::global()->bounded(700);
+        while (clock.elapsed() < killAfterMs) {
+            child.waitForReadyRead(50);
+            buffer += child.readAllStandardOutput();
+            const qsizetype nl = buffer.lastIndexOf('\n');
+            if (nl > 0) {
+                const qsizetype prev = buffer.lastIndexOf('\n', nl - 1);
+                lastLine = buffer.mid(prev + 1, nl - prev - 1);
+            }
+        }
+        ::kill(static_cast<pid_t>(child.processId()), SIGKILL);
+        QVERIFY(child.waitForFinished(5000));
+        QCOMPARE(child.exitStatus(), QProcess::CrashExit);
+        QVERIFY2(!lastLine.isEmpty(), child.readAllStandardError().constData());
+        const qint64 reportedSeq = lastLine.split(' ').value(0).toLongLong();
+        QVERIFY(reportedSeq > 1000);
+
+        Table t;
+        try {
+            t = readSamples(QDir(dir).filePath(kSamplesCsv));
+        } catch (const std::exception& e) {
+            QFAIL(e.what());
+        }
+        QVERIFY(!t.rows.empty());
+        for (size_t i = 0; i < t.rows.size(); ++i) {
+            QCOMPARE(t.rows[i].t_s, static_cast<double>(i) * 1e-3); // intact, in order, no hole
+            QCOMPARE(t.rows[i].position, static_cast<int>(i / 1000));
+        }
+        const qint64 lastRecorded = static_cast<qint64>(t.rows.size()) - 1;
+        QVERIFY2(lastRecorded >= reportedSeq - 1000,
+                 qPrintable(QStringLiteral("recorded up to %1, child had handed over %2")
+                                .arg(lastRecorded)
+                                .arg(reportedSeq)));
+        QVector<experiment::Event> events;
+        QString error;
+        QVERIFY2(readSessionEvents(dir, &events, &error), qPrintable(error));
+        QVERIFY(!events.isEmpty());
+        QCOMPARE(events.last().message, QStringLiteral("batch, with a comma and \"quotes\""));
+        SessionInfo info;
+        QVERIFY(readSessionInfo(dir, &info, &error));
+        QCOMPARE(info.state, QStringLiteral("running")); // the writer never closed: the reader can tell
+        QVERIFY(!info.complete);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestSession)
+#include "tst_session.moc"
