@@ -21,7 +21,8 @@ std::uint16_t crc16Ccitt(std::string_view body) {
     for (unsigned char c : body) {
         crc ^= static_cast<std::uint16_t>(c << 8);
         for (int bit = 0; bit < 8; ++bit)
-            crc = (crc & 0x8000u) ? static_cast<std::uint16_t>((crc << 1) ^ 0x1021u) : static_cast<std::uint16_t>(crc << 1);
+            crc = (crc & 0x8000u) ? static_cast<std::uint16_t>((crc << 1) ^ 0x1021u)
+                                  : static_cast<std::uint16_t>(crc << 1);
     }
     return crc;
 }

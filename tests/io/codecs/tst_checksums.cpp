@@ -23,9 +23,10 @@ class TestChecksums : public QObject {
 private slots:
     void zaberVectors_data() {
         QTest::addColumn<QString>("line");
-        for (const char* v : {"/1 get pos:FD", "/1 home:06", "/1 stop:E9", "/1 get limit.cycle.dist:10",
-                              "/1 1 move abs 1536000:D2", "/1 1 move vel 16384:1A", "@01 1 OK BUSY -- 0:67",
-                              "@01 1 OK IDLE -- 1536000:5D", "@01 0 RJ IDLE -- BADCOMMAND:F5", "@01 1 OK IDLE WR 0:3D"})
+        for (const char* v :
+             {"/1 get pos:FD", "/1 home:06", "/1 stop:E9", "/1 get limit.cycle.dist:10",
+              "/1 1 move abs 1536000:D2", "/1 1 move vel 16384:1A", "@01 1 OK BUSY -- 0:67",
+              "@01 1 OK IDLE -- 1536000:5D", "@01 0 RJ IDLE -- BADCOMMAND:F5", "@01 1 OK IDLE WR 0:3D"})
             QTest::newRow(v) << QString::fromLatin1(v);
     }
     void zaberVectors() {
@@ -43,10 +44,11 @@ private slots:
     }
     void xorVectors_data() {
         QTest::addColumn<QString>("line");
-        for (const char* v : {"$GYR,123456,0.00362,-0.00012,25.31,0*55", "$GYR,123556,0.00359,-0.00013,25.31,0*5D",
-                              "$VNRRG,01*72", "$VNWRG,06,14*59", "$VNWRG,07,40*59", "$VNASY,0*4F", "$VNERR,03*72",
-                              "$VNYMR,+006.380,+000.023,-001.953,+1.0640,-0.2531,+3.0614,+00.005,+00.344,-09.758,"
-                              "-0.001222,-0.000450,-0.001218*67"})
+        for (const char* v :
+             {"$GYR,123456,0.00362,-0.00012,25.31,0*55", "$GYR,123556,0.00359,-0.00013,25.31,0*5D",
+              "$VNRRG,01*72", "$VNWRG,06,14*59", "$VNWRG,07,40*59", "$VNASY,0*4F", "$VNERR,03*72",
+              "$VNYMR,+006.380,+000.023,-001.953,+1.0640,-0.2531,+3.0614,+00.005,+00.344,-09.758,"
+              "-0.001222,-0.000450,-0.001218*67"})
             QTest::newRow(v) << QString::fromLatin1(v);
     }
     void xorVectors() {
@@ -54,7 +56,9 @@ private slots:
         const auto [body, cs] = nmeaParts(line.toStdString());
         QCOMPARE(QString::fromStdString(hex(xor8(body), 2)), QString::fromStdString(cs));
     }
-    void crc16Vector() { QCOMPARE(QString::fromStdString(hex(crc16Ccitt("VNRRG,01"), 4)), QStringLiteral("E15F")); }
+    void crc16Vector() {
+        QCOMPARE(QString::fromStdString(hex(crc16Ccitt("VNRRG,01"), 4)), QStringLiteral("E15F"));
+    }
     void crc16CheckValue() { QCOMPARE(int(crc16Ccitt("123456789")), 0x31C3); } // CRC-16/XMODEM check value
     void crc32Mpeg2CheckValue() { QCOMPARE(crc32Mpeg2("123456789"), 0x0376E6E7u); }
     void corruptedByteChangesXor() { QVERIFY(xor8("GYR,123456,0.00362") != xor8("GYR,123456,0.00372")); }
@@ -74,5 +78,8 @@ private slots:
     }
 };
 
-QTEST_GUILESS_MAIN(TestChecksums)
+int runChecksumTests(int argc, char** argv) {
+    TestChecksums t;
+    return QTest::qExec(&t, argc, argv);
+}
 #include "tst_checksums.moc"
