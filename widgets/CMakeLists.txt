@@ -1,5 +1,13 @@
 # widgets/: QtWidgets + QCustomPlot. qcustomplot.h is included from .cpp files only (it is ~7,700 lines).
-add_library(northseek_widgets STATIC theme/theme.h theme/theme.cpp)
+add_library(northseek_widgets STATIC
+    theme/theme.h theme/theme.cpp
+    plots/minmax_pyramid.h plots/minmax_pyramid.cpp
+    plots/plot_widget.h plots/plot_internal.h plots/plot_widget.cpp
+    plots/rate_time_plot.h plots/rate_time_plot.cpp
+    plots/rate_angle_plot.h plots/rate_angle_plot.cpp
+    plots/allan_plot.h plots/allan_plot.cpp
+    plots/heading_convergence_plot.h plots/heading_convergence_plot.cpp
+    compass/compass_dial.h compass/compass_dial.cpp)
 target_include_directories(northseek_widgets PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(northseek_widgets PUBLIC northseek_core Qt6::Widgets Qt6::PrintSupport Qt6::Svg
                                         PRIVATE QCustomPlotQt6::QCustomPlotQt6)

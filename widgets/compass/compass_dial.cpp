@@ -1,0 +1,215 @@
+#include "widgets/compass/compass_dial.h"
+
+#include <QEvent>
+#include <QPainter>
+#include <QPainterPath>
+
+#include <algorithm>
+#include <cmath>
+
+namespace northseek::widgets {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+double wrap360(double deg) {
+    double w = std::fmod(deg, 360.0);
+    if (w < 0)
+        w += 360.0;
+    return w;
+}
+// Point at azimuth `deg` (clockwise from north = up) and radius r around c.
+QPointF polar(const QPointF& c, double r, double deg) {
+    const double a = deg * kPi / 180.0;
+    return {c.x() + r * std::sin(a), c.y() - r * std::cos(a)};
+}
+// Decimals that match the uncertainty: no more digits than the sigma supports.
+int decimalsFor(double sigma) {
+    if (sigma < 0.05)
+        return 3;
+    if (sigma < 0.5)
+        return 2;
+    return 1;
+}
+// A wedge from azimuth a0 clockwise to a1 (degrees).
+void drawWedge(QPainter& p, const QRectF& box, double a0, double span) {
+    if (span >= 360.0) {
+        p.drawEllipse(box);
+        return;
+    }
+    // Qt: angles counter-clockwise from 3 o'clock, in 1/16 degree.
+    const int start = static_cast<int>(std::lround((90.0 - a0 - span) * 16.0));
+    p.drawPie(box, start, static_cast<int>(std::lround(span * 16.0)));
+}
+} // namespace
+
+CompassDial::CompassDial(QWidget* parent) : QWidget(parent) {
+    setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Preferred);
+}
+
+void CompassDial::setEstimate(const HeadingEstimate& e) {
+    valid_ = e.valid && std::isfinite(e.heading_deg) && std::isfinite(e.sigma_deg);
+    method_ = QString::fromStdString(e.method);
+    error_ = valid_ ? QString() : QString::fromStdString(e.error);
+    if (valid_) {
+        heading_ = wrap360(e.heading_deg);
+        sigma_ = std::max(0.0, e.sigma_deg);
+        lo_ = wrap360(e.ci95_low_deg);
+        hi_ = wrap360(e.ci95_high_deg);
+        if (!std::isfinite(e.ci95_low_deg) || !std::isfinite(e.ci95_high_deg) ||
+            (e.ci95_low_deg == 0.0 && e.ci95_high_deg == 0.0)) {
+            lo_ = wrap360(heading_ - 1.959964 * sigma_);
+            hi_ = wrap360(heading_ + 1.959964 * sigma_);
+        }
+    }
+    update();
+}
+
+void CompassDial::clear() {
+    valid_ = false;
+    error_.clear();
+    method_.clear();
+    update();
+}
+
+QString CompassDial::headingText() const {
+    if (!valid_)
+        return {};
+    return tr("Heading %1°").arg(heading_, 0, 'f', decimalsFor(sigma_));
+}
+
+QString CompassDial::sigmaText() const {
+    if (!valid_)
+        return {};
+    return tr("σ = %1° (1σ)").arg(sigma_, 0, 'f', decimalsFor(sigma_) + 1);
+}
+
+QString CompassDial::intervalText() const {
+    if (!valid_)
+        return {};
+    if (sigma_ * 1.959964 >= 180.0)
+        return tr("95 %: any direction");
+    const int dec = decimalsFor(sigma_);
+    return tr("95 %: %1° … %2°").arg(lo_, 0, 'f', dec).arg(hi_, 0, 'f', dec);
+}
+
+void CompassDial::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::PaletteChange || event->type() == QEvent::LanguageChange ||
+        event->type() == QEvent::FontChange)
+        update();
+    QWidget::changeEvent(event);
+}
+
+void CompassDial::paintEvent(QPaintEvent*) {
+    QPainter p(this);
+    p.setRenderHint(QPainter::Antialiasing);
+    p.setRenderHint(QPainter::TextAntialiasing);
+    renderTo(p, QRectF(rect()));
+}
+
+void CompassDial::renderTo(QPainter& p, const QRectF& target) const {
+    const QPalette pal = palette();
+    const bool dark = pal.color(QPalette::Window).lightness() < 128;
+    const QColor fg = pal.color(QPalette::WindowText);
+    const QColor card = pal.color(QPalette::Base);
+    const QColor accent = dark ? QColor(111, 178, 255) : QColor(20, 100, 190);
+    const QColor northRed = dark ? QColor(255, 110, 110) : QColor(205, 30, 40);
+
+    p.save();
+    QFont f = font();
+    const QFontMetricsF fm(f, p.device());
+    const double lineH = fm.height();
+    const int textLines = valid_ ? 3 : 2;
+    const double textH = textLines * lineH * 1.15 + 6;
+    const double side = std::max(40.0, std::min(target.width(), target.height() - textH) - 8);
+    const QPointF c(target.center().x(), target.top() + 4 + side / 2);
+    const double r = side / 2;
+    const QRectF box(c.x() - r, c.y() - r, 2 * r, 2 * r);
+
+    // Card and rim.
+    p.setPen(QPen(fg, 1.5));
+    p.setBrush(card);
+    p.drawEllipse(box);
+
+    // Uncertainty wedges under the ticks: 95 % light, 1 sigma darker.
+    if (valid_) {
+        const QRectF inner = box.adjusted(r * 0.08, r * 0.08, -r * 0.08, -r * 0.08);
+        QColor w95 = accent;
+        w95.setAlpha(55);
+        QColor w1 = accent;
+        w1.setAlpha(110);
+        p.setPen(Qt::NoPen);
+        p.setBrush(w95);
+        double span95 = wrap360(hi_ - lo_);
+        if (sigma_ * 1.959964 >= 180.0)
+            span95 = 360.0;
+        drawWedge(p, inner, lo_, span95);
+        p.setBrush(w1);
+        drawWedge(p, inner, heading_ - sigma_, std::min(360.0, 2 * sigma_));
+    }
+
+    // Ticks every 10 deg, longer every 30, labels every 30 and the cardinal points.
+    QFont small = f;
+    small.setPointSizeF(std::max(6.0, f.pointSizeF() * std::clamp(r / 110.0, 0.7, 1.2)));
+    p.setFont(small);
+    const QFontMetricsF sm(small, p.device());
+    for (int a = 0; a < 360; a += 5) {
+        const double len = a % 30 == 0 ? r * 0.12 : (a % 10 == 0 ? r * 0.07 : r * 0.035);
+        p.setPen(QPen(fg, a % 30 == 0 ? 1.5 : 1.0));
+        p.drawLine(polar(c, r, a), polar(c, r - len, a));
+    }
+    const QString cardinal[4] = {tr("N"), tr("E"), tr("S"), tr("W")};
+    for (int a = 0; a < 360; a += 30) {
+        const bool isCardinal = a % 90 == 0;
+        const QString label = isCardinal ? cardinal[a / 90] : QString::number(a);
+        QFont lf = small;
+        lf.setBold(isCardinal);
+        p.setFont(lf);
+        p.setPen(a == 0 ? northRed : fg);
+        const QPointF at = polar(c, r * 0.74, a);
+        const QRectF tb(at.x() - sm.horizontalAdvance(label), at.y() - sm.height() / 2,
+                        2 * sm.horizontalAdvance(label), sm.height());
+        p.drawText(tb, Qt::AlignCenter, label);
+    }
+
+    // Needle: the sensitive axis at table 0.
+    if (valid_) {
+        QPainterPath needle;
+        needle.moveTo(polar(c, r * 0.86, heading_));
+        needle.lineTo(polar(c, r * 0.09, heading_ + 90));
+        needle.lineTo(polar(c, r * 0.22, heading_ + 180));
+        needle.lineTo(polar(c, r * 0.09, heading_ - 90));
+        needle.closeSubpath();
+        p.setPen(QPen(fg, 1));
+        p.setBrush(accent);
+        p.drawPath(needle);
+    }
+    p.setBrush(fg);
+    p.setPen(Qt::NoPen);
+    p.drawEllipse(c, r * 0.03 + 1, r * 0.03 + 1);
+
+    // Numbers.
+    double y = box.bottom() + 6;
+    p.setPen(fg);
+    auto line = [&](const QString& s, bool bold) {
+        QFont lf = f;
+        lf.setBold(bold);
+        if (bold)
+            lf.setPointSizeF(f.pointSizeF() * 1.15);
+        p.setFont(lf);
+        const QFontMetricsF lm(lf, p.device());
+        p.drawText(QRectF(target.left(), y, target.width(), lm.height()), Qt::AlignHCenter | Qt::AlignTop,
+                   lm.elidedText(s, Qt::ElideRight, target.width()));
+        y += lm.height() * 1.1;
+    };
+    if (valid_) {
+        line(headingText(), true);
+        line(sigmaText(), false);
+        line(intervalText(), false);
+    } else {
+        line(tr("No heading yet"), true);
+        line(error_.isEmpty() ? tr("Waiting for data") : error_, false);
+    }
+    p.restore();
+}
+
+} // namespace northseek::widgets

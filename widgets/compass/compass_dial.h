@@ -1,0 +1,44 @@
+#pragma once
+// A compass card showing the estimated heading of the sensitive axis (table at 0), its 1-sigma and 95 %
+// uncertainty wedges, and the numbers: heading, sigma and the 95 % interval. Painted with QPainter only, so
+// it renders as vectors onto any device (renderTo) and works offscreen.
+#include "core/math/northfinding/heading_estimate.h"
+
+#include <QWidget>
+
+namespace northseek::widgets {
+
+class CompassDial : public QWidget {
+    Q_OBJECT
+public:
+    explicit CompassDial(QWidget* parent = nullptr);
+
+    // An invalid estimate shows its error instead of a heading.
+    void setEstimate(const HeadingEstimate& estimate);
+    void clear();
+    bool hasHeading() const { return valid_; }
+    double headingDeg() const { return heading_; }
+    double sigmaDeg() const { return sigma_; }
+
+    // The three lines under the dial, as shown ("" lines when there is no heading).
+    QString headingText() const;
+    QString sigmaText() const;
+    QString intervalText() const;
+
+    void renderTo(QPainter& painter, const QRectF& target) const;
+
+    QSize sizeHint() const override { return {260, 300}; }
+    QSize minimumSizeHint() const override { return {160, 190}; }
+    bool hasHeightForWidth() const override { return false; }
+
+protected:
+    void paintEvent(QPaintEvent* event) override;
+    void changeEvent(QEvent* event) override;
+
+private:
+    bool valid_ = false;
+    double heading_ = 0.0, sigma_ = 0.0, lo_ = 0.0, hi_ = 0.0;
+    QString method_, error_;
+};
+
+} // namespace northseek::widgets

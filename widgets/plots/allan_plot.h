@@ -1,0 +1,57 @@
+#pragma once
+// Allan deviation on log-log axes: the measured curve with its confidence interval (band or bars), the fitted
+// noise model and each of its terms as a line (IEEE Std 952: Q, N, B, K, R), and the fitted ARW / bias
+// instability / RRW written on the plot. Rates are shown in deg/h, cluster times in s.
+#include "core/math/noise_model.h"
+#include "widgets/plots/plot_widget.h"
+
+#include <QString>
+
+#include <memory>
+#include <vector>
+
+namespace northseek::widgets {
+
+class AllanPlot : public PlotWidget {
+    Q_OBJECT
+public:
+    enum class CiStyle { Band, Bars };
+
+    explicit AllanPlot(QWidget* parent = nullptr);
+    ~AllanPlot() override;
+
+    // The measured curve, deviations in deg/s. ciLow/ciHigh: same length as tau, or empty (no interval).
+    // Non-positive or non-finite points are skipped (they cannot be drawn on a log axis).
+    void setCurve(const std::vector<double>& tauS, const std::vector<double>& devDps,
+                  const std::vector<double>& ciLowDps = {}, const std::vector<double>& ciHighDps = {});
+    // "OADEV", "ADEV", "MDEV" ... (legend and axis label)
+    void setDeviationName(const QString& name);
+    void setCiStyle(CiStyle style);
+
+    void setNoiseModel(const NoiseModel& model);
+    void clearNoiseModel();
+    bool hasNoiseModel() const { return hasModel_; }
+    void clear() override;
+
+    int curvePointCount() const;
+    // Axis ranges after the last redraw: tau (s) and deviation (deg/h).
+    void tauRange(double& lo, double& hi) const;
+    void devRange(double& lo, double& hi) const;
+    // The text of the fitted-parameters box ("" without a model).
+    QString modelSummary() const;
+
+protected:
+    void applyColors(const PlotColors& colors) override;
+    void retranslate() override;
+
+private:
+    void rebuild();
+    struct Impl;
+    std::unique_ptr<Impl> d_;
+    NoiseModel model_;
+    bool hasModel_ = false;
+    CiStyle ciStyle_ = CiStyle::Band;
+    QString devName_;
+};
+
+} // namespace northseek::widgets

@@ -1,0 +1,272 @@
+#include "widgets/plots/plot_widget.h"
+#include "widgets/plots/plot_internal.h"
+
+#include <QEvent>
+#include <QPicture>
+#include <QPointer>
+#include <QTimer>
+#include <QVBoxLayout>
+
+#include <algorithm>
+#include <cmath>
+
+namespace northseek::widgets {
+
+PlotColors plotColors(bool dark) {
+    PlotColors c;
+    if (dark) {
+        c.background = QColor(26, 28, 31);
+        c.foreground = QColor(225, 228, 232);
+        c.grid = QColor(70, 75, 82);
+        c.subGrid = QColor(45, 48, 53);
+        c.legendBackground = QColor(37, 40, 44, 220);
+        c.raw = QColor(120, 140, 170);
+        c.filtered = QColor(111, 178, 255);
+        c.angle = QColor(205, 160, 255);
+        c.fit = QColor(255, 110, 110);
+        c.model = QColor(235, 235, 235);
+        c.measured = QColor(111, 178, 255);
+        c.predicted = QColor(255, 170, 85);
+        c.target = QColor(100, 220, 110);
+        c.truth = QColor(190, 190, 190);
+        c.moveShade = QColor(255, 150, 40, 55);
+        c.settleShade = QColor(255, 225, 60, 45);
+        c.dwellShade = QColor(80, 200, 110, 38);
+        c.band = QColor(111, 178, 255, 70);
+        c.terms[0] = QColor(200, 150, 255);
+        c.terms[1] = QColor(100, 220, 110);
+        c.terms[2] = QColor(255, 170, 85);
+        c.terms[3] = QColor(255, 110, 110);
+        c.terms[4] = QColor(210, 170, 140);
+    } else {
+        c.background = Qt::white;
+        c.foreground = QColor(32, 33, 36);
+        c.grid = QColor(205, 208, 212);
+        c.subGrid = QColor(236, 237, 239);
+        c.legendBackground = QColor(255, 255, 255, 225);
+        c.raw = QColor(150, 170, 200);
+        c.filtered = QColor(20, 80, 190);
+        c.angle = QColor(125, 70, 190);
+        c.fit = QColor(205, 30, 40);
+        c.model = QColor(40, 40, 40);
+        c.measured = QColor(20, 100, 190);
+        c.predicted = QColor(230, 110, 0);
+        c.target = QColor(30, 150, 50);
+        c.truth = QColor(110, 110, 110);
+        c.moveShade = QColor(255, 140, 0, 45);
+        c.settleShade = QColor(240, 200, 0, 45);
+        c.dwellShade = QColor(50, 170, 80, 28);
+        c.band = QColor(20, 100, 190, 50);
+        c.terms[0] = QColor(140, 80, 190);
+        c.terms[1] = QColor(30, 150, 50);
+        c.terms[2] = QColor(230, 110, 0);
+        c.terms[3] = QColor(205, 30, 40);
+        c.terms[4] = QColor(140, 86, 75);
+    }
+    return c;
+}
+
+// One timer for all plots: plots mark themselves pending, each tick replots every pending plot once.
+class ReplotScheduler : public QObject {
+public:
+    static ReplotScheduler& instance() {
+        static ReplotScheduler* s =
+            new ReplotScheduler; // lives as long as the process: no static-order issues
+        return *s;
+    }
+    void add(PlotWidget* w) {
+        if (std::find(pending_.begin(), pending_.end(), w) == pending_.end())
+            pending_.push_back(w);
+        if (!timer_.isActive())
+            timer_.start();
+    }
+    void remove(PlotWidget* w) {
+        pending_.erase(std::remove(pending_.begin(), pending_.end(), w), pending_.end());
+    }
+
+private:
+    ReplotScheduler() {
+        timer_.setInterval(1000 / PlotWidget::maxRefreshHz + 1);
+        timer_.setSingleShot(true);
+        QObject::connect(&timer_, &QTimer::timeout, [this] {
+            std::vector<PlotWidget*> now;
+            now.swap(pending_);
+            for (PlotWidget* w : now)
+                w->flushReplot();
+        });
+    }
+    QTimer timer_;
+    std::vector<PlotWidget*> pending_;
+};
+
+PlotWidget::PlotWidget(QWidget* parent) : QWidget(parent), plot_(new QCustomPlot(this)) {
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(plot_);
+    plot_->setNoAntialiasingOnDrag(true);
+    plot_->setPlottingHint(QCP::phCacheLabels, true);
+    connect(plot_, &QCustomPlot::beforeReplot, this, [this] {
+        if (!rendering_)
+            prepareData(dataWidthPx());
+    });
+}
+
+PlotWidget::~PlotWidget() {
+    ReplotScheduler::instance().remove(this);
+}
+
+int PlotWidget::dataWidthPx() const {
+    if (rendering_)
+        return renderWidthPx_;
+    const int w =
+        plot_->axisRect() && plot_->axisRect()->width() > 20 ? plot_->axisRect()->width() : plot_->width();
+    return std::max(50, static_cast<int>(std::lround(w * devicePixelRatioF())));
+}
+
+bool PlotWidget::isDark() const {
+    switch (scheme_) {
+    case PlotScheme::Light:
+        return false;
+    case PlotScheme::Dark:
+        return true;
+    case PlotScheme::Auto:
+        break;
+    }
+    return palette().color(QPalette::Window).lightness() < 128;
+}
+
+void PlotWidget::setColorScheme(PlotScheme scheme) {
+    scheme_ = scheme;
+    restyle();
+}
+
+void PlotWidget::restyle() {
+    const PlotColors c = plotColors(isDark());
+    plot_->setBackground(c.background);
+    applyColors(c);
+    requestReplot();
+}
+
+void PlotWidget::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::PaletteChange && scheme_ == PlotScheme::Auto)
+        restyle();
+    else if (event->type() == QEvent::FontChange)
+        restyle();
+    else if (event->type() == QEvent::LanguageChange) {
+        retranslate();
+        requestReplot();
+    }
+    QWidget::changeEvent(event);
+}
+
+void PlotWidget::requestReplot() {
+    pending_ = true;
+    ReplotScheduler::instance().add(this);
+}
+
+void PlotWidget::flushReplot() {
+    if (!pending_)
+        return;
+    pending_ = false;
+    plot_->replot(QCustomPlot::rpQueuedReplot);
+}
+
+void PlotWidget::replotNow() {
+    pending_ = false;
+    ReplotScheduler::instance().remove(this);
+    plot_->replot(QCustomPlot::rpImmediateRefresh);
+}
+
+void PlotWidget::renderTo(QPainter& painter, const QRectF& target) {
+    if (target.width() < 1.0 || target.height() < 1.0)
+        return;
+    // Lay the plot out at the size it has on paper in 96-dpi pixels, so fonts keep their size in points on
+    // any device (a 1200-dpi PDF writer just scales the vectors up).
+    const double dpi = painter.device() ? painter.device()->logicalDpiX() : 96.0;
+    const double scale = std::max(0.05, dpi / 96.0);
+    const int w = std::max(50, static_cast<int>(std::lround(target.width() / scale)));
+    const int h = std::max(50, static_cast<int>(std::lround(target.height() / scale)));
+    QPicture picture;
+    {
+        QCPPainter p;
+        p.begin(&picture);
+        p.setMode(QCPPainter::pmVectorized);
+        p.setMode(QCPPainter::pmNoCaching);
+        rendering_ = true;
+        renderWidthPx_ = w;
+        prepareData(w);
+        plot_->toPainter(&p, w, h);
+        p.end();
+        rendering_ = false;
+    }
+    painter.save();
+    painter.translate(target.topLeft());
+    painter.scale(target.width() / w, target.height() / h);
+    painter.setClipRect(QRectF(0, 0, w, h), Qt::IntersectClip);
+    painter.drawPicture(0, 0, picture);
+    painter.restore();
+    prepareData(dataWidthPx()); // back to the on-screen decimation
+}
+
+QImage PlotWidget::toImage(const QSize& size, double devicePixelRatio) {
+    const double dpr = std::max(0.25, devicePixelRatio);
+    QImage img(QSize(static_cast<int>(std::lround(size.width() * dpr)),
+                     static_cast<int>(std::lround(size.height() * dpr))),
+               QImage::Format_ARGB32_Premultiplied);
+    img.setDevicePixelRatio(dpr);
+    img.fill(plotColors(isDark()).background);
+    QPainter p(&img);
+    p.setRenderHint(QPainter::Antialiasing);
+    p.setRenderHint(QPainter::TextAntialiasing);
+    renderTo(p, QRectF(QPointF(0, 0), QSizeF(size)));
+    p.end();
+    return img;
+}
+
+namespace detail {
+
+QPen pen(const QColor& colour, double width, Qt::PenStyle style) {
+    QPen p(colour, width, style);
+    p.setCapStyle(Qt::FlatCap);
+    p.setJoinStyle(Qt::RoundJoin);
+    return p;
+}
+
+void styleAxis(QCPAxis* axis, const PlotColors& c, const QFont& font) {
+    axis->setBasePen(pen(c.foreground, 1));
+    axis->setTickPen(pen(c.foreground, 1));
+    axis->setSubTickPen(pen(c.foreground, 1));
+    axis->setTickLabelColor(c.foreground);
+    axis->setLabelColor(c.foreground);
+    axis->setTickLabelFont(font);
+    QFont lf = font;
+    lf.setPointSizeF(font.pointSizeF() > 0 ? font.pointSizeF() * 1.05 : 10.0);
+    axis->setLabelFont(lf);
+    axis->grid()->setPen(pen(c.grid, 1, Qt::DotLine));
+    axis->grid()->setSubGridPen(pen(c.subGrid, 1, Qt::DotLine));
+    axis->grid()->setZeroLinePen(pen(c.grid, 1));
+}
+
+void styleAxisRect(QCPAxisRect* rect, const PlotColors& c, const QFont& font) {
+    for (QCPAxis* a : rect->axes())
+        styleAxis(a, c, font);
+}
+
+void styleLegend(QCPLegend* legend, const PlotColors& c, const QFont& font) {
+    legend->setBrush(QBrush(c.legendBackground));
+    legend->setBorderPen(pen(c.grid, 1));
+    legend->setTextColor(c.foreground);
+    legend->setFont(font);
+    legend->setIconSize(22, 12);
+}
+
+void setGraphData(QCPGraph* graph, const std::vector<double>& keys, const std::vector<double>& values) {
+    QVector<double> k(static_cast<int>(keys.size())), v(static_cast<int>(values.size()));
+    std::copy(keys.begin(), keys.end(), k.begin());
+    std::copy(values.begin(), values.end(), v.begin());
+    graph->setData(k, v, true);
+}
+
+} // namespace detail
+
+} // namespace northseek::widgets

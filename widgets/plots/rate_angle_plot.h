@@ -1,0 +1,62 @@
+#pragma once
+// Rate against table angle: per-position means with 95 % error bars against the fitted sinusoid
+// w(theta) = A cos(psi + theta) + b (METHOD.md section 2), optionally the raw dwell samples (thinned to a
+// bounded number), and a residual strip (mean minus model) below.
+#include "core/math/northfinding/heading_estimate.h"
+#include "core/math/sample.h"
+#include "widgets/plots/plot_widget.h"
+#include "widgets/plots/rate_time_plot.h" // RateUnit
+
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+namespace northseek::widgets {
+
+class RateAnglePlot : public PlotWidget {
+    Q_OBJECT
+public:
+    static constexpr std::size_t maxRawPoints =
+        20000; // raw scatter is thinned (every k-th sample) beyond this
+
+    explicit RateAnglePlot(QWidget* parent = nullptr);
+    ~RateAnglePlot() override;
+
+    void setPositionMeans(const std::vector<PositionMean>& means);
+    // The model curve: w = A cos(psi + theta) + b. Residuals are recomputed from it.
+    void setFit(double headingDeg, double amplitudeDps, double biasDps);
+    void clearFit();
+    // Means and (when valid) the fit from an estimate.
+    void setEstimate(const HeadingEstimate& estimate);
+
+    // Raw points: dwell samples (and samples with unknown phase) with a finite table angle; others are
+    // ignored.
+    void appendRawSamples(const Sample* samples, std::size_t count);
+    void appendRawSamples(const std::vector<Sample>& samples);
+    void setRawPointsVisible(bool visible);
+    bool rawPointsVisible() const { return rawVisible_; }
+    std::size_t rawPointCount() const;
+
+    void setRateUnit(RateUnit unit);
+    void clear() override;
+
+    std::size_t positionCount() const;
+    bool hasFit() const { return hasFit_; }
+    // Model value (deg/s) at a table angle; 0 without a fit.
+    double modelDps(double tableDeg) const;
+
+protected:
+    void applyColors(const PlotColors& colors) override;
+    void retranslate() override;
+
+private:
+    void rebuild();
+    struct Impl;
+    std::unique_ptr<Impl> d_;
+    RateUnit unit_ = RateUnit::DegPerHour;
+    bool rawVisible_ = false;
+    bool hasFit_ = false;
+    double headingDeg_ = 0.0, amplitudeDps_ = 0.0, biasDps_ = 0.0;
+};
+
+} // namespace northseek::widgets

@@ -1,0 +1,320 @@
+#include "widgets/plots/rate_time_plot.h"
+#include "widgets/plots/minmax_pyramid.h"
+#include "widgets/plots/plot_internal.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace northseek::widgets {
+
+namespace {
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+enum Channel { Raw = 0, Filtered = 1, Angle = 2 };
+
+struct PhaseSpan {
+    double t0, t1;
+    Phase phase;
+};
+
+// Shades the phase spans behind the grid. A layerable (not one item per span) so thousands of dwells cost one
+// binary search and only the visible rectangles.
+class PhaseLayer : public QCPLayerable {
+public:
+    PhaseLayer(QCustomPlot* plot, QCPAxisRect* rect, const std::vector<PhaseSpan>* spans)
+        : QCPLayerable(plot, QStringLiteral("background")), rect_(rect), spans_(spans) {}
+    QColor colour[4];
+
+protected:
+    void applyDefaultAntialiasingHint(QCPPainter* painter) const override { painter->setAntialiasing(false); }
+    QRect clipRect() const override { return rect_->rect(); }
+    void draw(QCPPainter* painter) override {
+        const QCPAxis* x = rect_->axis(QCPAxis::atBottom);
+        const QCPRange r = x->range();
+        auto it = std::lower_bound(spans_->begin(), spans_->end(), r.lower,
+                                   [](const PhaseSpan& s, double t) { return s.t1 < t; });
+        const QRect box = rect_->rect();
+        painter->setPen(Qt::NoPen);
+        for (; it != spans_->end() && it->t0 <= r.upper; ++it) {
+            const QColor& c = colour[static_cast<int>(it->phase)];
+            if (c.alpha() == 0)
+                continue;
+            const double px0 = x->coordToPixel(it->t0), px1 = x->coordToPixel(it->t1);
+            painter->setBrush(c);
+            painter->drawRect(QRectF(QPointF(std::min(px0, px1), box.top()),
+                                     QPointF(std::max(px0, px1) + 0.5, box.bottom() + 1)));
+        }
+    }
+
+private:
+    QCPAxisRect* rect_;
+    const std::vector<PhaseSpan>* spans_;
+};
+
+void yRangeOf(const std::vector<double>& v, double& lo, double& hi) {
+    for (double x : v)
+        if (std::isfinite(x)) {
+            lo = std::min(lo, x);
+            hi = std::max(hi, x);
+        }
+}
+
+QCPRange padded(double lo, double hi, double minHalfSpan) {
+    if (!(lo <= hi))
+        return {-minHalfSpan, minHalfSpan};
+    double span = hi - lo;
+    if (span < 2 * minHalfSpan) {
+        const double mid = 0.5 * (lo + hi);
+        return {mid - minHalfSpan, mid + minHalfSpan};
+    }
+    return {lo - 0.06 * span, hi + 0.06 * span};
+}
+} // namespace
+
+struct RateTimePlot::Impl {
+    MinMaxPyramid data{3};
+    std::vector<PhaseSpan> spans;
+    bool hasFiltered = false, hasAngle = false, phaseSeen[4] = {false, false, false, false};
+    bool showRaw = true, showFiltered = true, showAngle = true, showPhases = true;
+    QCPGraph *raw = nullptr, *filtered = nullptr, *angle = nullptr;
+    QCPGraph* phaseLegend[4] = {nullptr, nullptr, nullptr, nullptr};
+    PhaseLayer* phases = nullptr;
+    std::vector<double> keys, values;
+};
+
+RateTimePlot::RateTimePlot(QWidget* parent) : PlotWidget(parent), d_(std::make_unique<Impl>()) {
+    QCustomPlot* p = customPlot();
+    QCPAxisRect* rect = p->axisRect();
+    d_->phases = new PhaseLayer(p, rect, &d_->spans);
+    d_->raw = p->addGraph(p->xAxis, p->yAxis);
+    d_->filtered = p->addGraph(p->xAxis, p->yAxis);
+    d_->angle = p->addGraph(p->xAxis, p->yAxis2);
+    for (int ph = 1; ph < 4; ++ph) {
+        d_->phaseLegend[ph] = p->addGraph(p->xAxis, p->yAxis);
+        d_->phaseLegend[ph]->removeFromLegend();
+    }
+    d_->raw->setAdaptiveSampling(false); // already decimated: at most two points per column
+    d_->filtered->setAdaptiveSampling(false);
+    d_->angle->setAdaptiveSampling(false);
+    p->yAxis2->setVisible(true);
+    p->yAxis2->setTickLabels(true);
+    QSharedPointer<QCPAxisTickerTime> ticker(new QCPAxisTickerTime);
+    ticker->setTimeFormat(QStringLiteral("%h:%m:%s"));
+    p->xAxis->setTicker(ticker);
+    QSharedPointer<QCPAxisTickerFixed> angleTicker(new QCPAxisTickerFixed);
+    angleTicker->setTickStep(90.0);
+    angleTicker->setScaleStrategy(QCPAxisTickerFixed::ssMultiples);
+    p->yAxis2->setTicker(angleTicker);
+
+    p->legend->setVisible(true);
+    p->plotLayout()->insertRow(0);
+    p->plotLayout()->addElement(0, 0, p->legend);
+    p->legend->setFillOrder(QCPLegend::foColumnsFirst);
+    p->plotLayout()->setRowStretchFactor(0, 0.001);
+    p->legend->setMargins(QMargins(4, 2, 4, 2));
+
+    p->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
+    rect->setRangeDrag(Qt::Horizontal);
+    rect->setRangeZoom(Qt::Horizontal);
+    rect->setRangeDragAxes(p->xAxis, p->yAxis);
+    rect->setRangeZoomAxes(p->xAxis, p->yAxis);
+    connect(p, &QCustomPlot::mouseWheel, this, [this] { following_ = false; });
+    connect(p, &QCustomPlot::mouseMove, this, [this](QMouseEvent* e) {
+        if (e->buttons() & Qt::LeftButton)
+            following_ = false;
+    });
+    connect(p, &QCustomPlot::mouseDoubleClick, this, [this] { showAll(); });
+    connect(p->xAxis, qOverload<const QCPRange&>(&QCPAxis::rangeChanged), this, [this] { requestReplot(); });
+    retranslate();
+    restyle();
+}
+
+RateTimePlot::~RateTimePlot() = default;
+
+void RateTimePlot::retranslate() {
+    QCustomPlot* p = customPlot();
+    const QString unit = unit_ == RateUnit::DegPerHour ? tr("°/h") : tr("°/s");
+    p->xAxis->setLabel(tr("Gyro time (h:mm:ss)"));
+    p->yAxis->setLabel(tr("Rate (%1)").arg(unit));
+    p->yAxis2->setLabel(tr("Table angle (°)"));
+    d_->raw->setName(tr("Raw rate"));
+    d_->filtered->setName(tr("Filtered rate"));
+    d_->angle->setName(tr("Table angle"));
+    d_->phaseLegend[static_cast<int>(Phase::Move)]->setName(tr("Moving"));
+    d_->phaseLegend[static_cast<int>(Phase::Settle)]->setName(tr("Settling"));
+    d_->phaseLegend[static_cast<int>(Phase::Dwell)]->setName(tr("Dwell"));
+}
+
+void RateTimePlot::applyColors(const PlotColors& c) {
+    QCustomPlot* p = customPlot();
+    detail::styleAxisRect(p->axisRect(), c, font());
+    detail::styleLegend(p->legend, c, font());
+    d_->raw->setPen(detail::pen(c.raw, 1.0));
+    d_->filtered->setPen(detail::pen(c.filtered, 2.0));
+    d_->angle->setPen(detail::pen(c.angle, 1.5, Qt::DashLine));
+    const QColor shade[4] = {QColor(0, 0, 0, 0), c.moveShade, c.settleShade, c.dwellShade};
+    for (int ph = 0; ph < 4; ++ph)
+        d_->phases->colour[ph] = shade[ph];
+    for (int ph = 1; ph < 4; ++ph) {
+        QColor solid = shade[ph];
+        solid.setAlpha(std::min(255, shade[ph].alpha() * 3));
+        d_->phaseLegend[ph]->setPen(detail::pen(solid, 8.0));
+    }
+}
+
+void RateTimePlot::appendSamples(const std::vector<Sample>& samples, const std::vector<double>& filteredDps) {
+    appendSamples(samples.data(), samples.size(),
+                  filteredDps.size() == samples.size() && !filteredDps.empty() ? filteredDps.data()
+                                                                               : nullptr);
+}
+
+void RateTimePlot::appendSamples(const Sample* s, std::size_t n, const double* filteredDps) {
+    if (n == 0)
+        return;
+    Impl& d = *d_;
+    d.data.reserve(d.data.size() + n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const double v[3] = {s[i].rate_dps, filteredDps ? filteredDps[i] : kNaN, s[i].table_deg};
+        if (!std::isfinite(s[i].t_s) || !d.data.append(s[i].t_s, v))
+            continue;
+        d.hasFiltered = d.hasFiltered || std::isfinite(v[1]);
+        d.hasAngle = d.hasAngle || std::isfinite(v[2]);
+        const Phase ph = s[i].phase;
+        if (!d.spans.empty())
+            d.spans.back().t1 = s[i].t_s;
+        if (d.spans.empty() || d.spans.back().phase != ph)
+            d.spans.push_back({s[i].t_s, s[i].t_s, ph});
+        if (!d.phaseSeen[static_cast<int>(ph)] && ph != Phase::Unknown) {
+            d.phaseSeen[static_cast<int>(ph)] = true;
+            if (d.showPhases)
+                d.phaseLegend[static_cast<int>(ph)]->addToLegend();
+        }
+    }
+    requestReplot();
+}
+
+void RateTimePlot::clear() {
+    d_->data.clear();
+    d_->spans.clear();
+    d_->hasFiltered = d_->hasAngle = false;
+    for (int ph = 0; ph < 4; ++ph) {
+        d_->phaseSeen[ph] = false;
+        if (d_->phaseLegend[ph])
+            d_->phaseLegend[ph]->removeFromLegend();
+    }
+    following_ = true;
+    requestReplot();
+}
+
+void RateTimePlot::setRateUnit(RateUnit unit) {
+    unit_ = unit;
+    retranslate();
+    requestReplot();
+}
+
+void RateTimePlot::setRawVisible(bool visible) {
+    d_->showRaw = visible;
+    requestReplot();
+}
+void RateTimePlot::setFilteredVisible(bool visible) {
+    d_->showFiltered = visible;
+    requestReplot();
+}
+void RateTimePlot::setTableAngleVisible(bool visible) {
+    d_->showAngle = visible;
+    requestReplot();
+}
+void RateTimePlot::setPhasesVisible(bool visible) {
+    d_->showPhases = visible;
+    d_->phases->setVisible(visible);
+    for (int ph = 1; ph < 4; ++ph) {
+        if (visible && d_->phaseSeen[ph])
+            d_->phaseLegend[ph]->addToLegend();
+        else
+            d_->phaseLegend[ph]->removeFromLegend();
+    }
+    requestReplot();
+}
+
+void RateTimePlot::showAll() {
+    following_ = true;
+    requestReplot();
+}
+
+void RateTimePlot::setVisibleTimeRange(double t0S, double t1S) {
+    if (!(t1S > t0S))
+        return;
+    following_ = false;
+    customPlot()->xAxis->setRange(t0S, t1S);
+    requestReplot();
+}
+
+std::size_t RateTimePlot::sampleCount() const {
+    return d_->data.size();
+}
+double RateTimePlot::firstTimeS() const {
+    return d_->data.firstTime();
+}
+double RateTimePlot::lastTimeS() const {
+    return d_->data.lastTime();
+}
+
+void RateTimePlot::timeRange(double& lo, double& hi) const {
+    lo = customPlot()->xAxis->range().lower;
+    hi = customPlot()->xAxis->range().upper;
+}
+void RateTimePlot::rateRange(double& lo, double& hi) const {
+    lo = customPlot()->yAxis->range().lower;
+    hi = customPlot()->yAxis->range().upper;
+}
+
+void RateTimePlot::prepareData(int widthPx) {
+    Impl& d = *d_;
+    QCustomPlot* p = customPlot();
+    p->legend->setWrap(std::max(2, widthPx / 150));
+    if (following_ && !d.data.empty()) {
+        const double t0 = d.data.firstTime(), t1 = d.data.lastTime();
+        const QSignalBlocker block(p->xAxis);
+        p->xAxis->setRange(t0, t1 > t0 ? t1 : t0 + 1.0);
+    }
+    const QCPRange r = p->xAxis->range();
+    const double scale = unit_ == RateUnit::DegPerHour ? 3600.0 : 1.0;
+    const int columns = std::max(10, widthPx);
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    drawnPoints_ = 0;
+    auto fill = [&](QCPGraph* g, int channel, bool show, double factor, bool ranged) {
+        g->setVisible(show);
+        if (!show) {
+            g->data()->clear();
+            return;
+        }
+        d.data.decimate(channel, r.lower, r.upper, columns, d.keys, d.values);
+        if (factor != 1.0)
+            for (double& v : d.values)
+                v *= factor;
+        if (ranged)
+            yRangeOf(d.values, lo, hi);
+        detail::setGraphData(g, d.keys, d.values);
+        drawnPoints_ += d.keys.size();
+    };
+    fill(d.raw, Raw, d.showRaw, scale, true);
+    fill(d.filtered, Filtered, d.showFiltered && d.hasFiltered, scale, true);
+    if (d.showFiltered && d.hasFiltered)
+        d.filtered->addToLegend();
+    else
+        d.filtered->removeFromLegend();
+    double alo = std::numeric_limits<double>::infinity(), ahi = -alo;
+    const bool angle = d.showAngle && d.hasAngle;
+    fill(d.angle, Angle, angle, 1.0, false);
+    if (angle) {
+        yRangeOf(d.values, alo, ahi);
+        d.angle->addToLegend();
+    } else {
+        d.angle->removeFromLegend();
+    }
+    p->yAxis2->setVisible(angle);
+    p->yAxis->setRange(padded(lo, hi, scale * 1e-4));
+    p->yAxis2->setRange(padded(alo, ahi, 5.0));
+}
+
+} // namespace northseek::widgets

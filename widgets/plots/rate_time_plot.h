@@ -1,0 +1,65 @@
+#pragma once
+// Rate against time: the raw gyro rate and the filtered rate (the paper's filter), the table angle on a
+// second axis, and the move / settle / dwell phases shaded. Built for hours at 1 kHz: samples go into a
+// min/max pyramid and every redraw draws at most two points per pixel column of the visible range; wheel zoom
+// and drag (time axis) re-decimate. The rate axis follows the visible data. Double-click: show everything
+// again.
+#include "core/math/sample.h"
+#include "widgets/plots/plot_widget.h"
+
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+namespace northseek::widgets {
+
+enum class RateUnit { DegPerSecond, DegPerHour };
+
+class RateTimePlot : public PlotWidget {
+    Q_OBJECT
+public:
+    explicit RateTimePlot(QWidget* parent = nullptr);
+    ~RateTimePlot() override;
+
+    // Appends a batch in stream order (times must not decrease; older samples are dropped). `filteredDps`,
+    // when given, holds the filtered rate of each sample (same count; NaN where there is none).
+    void appendSamples(const Sample* samples, std::size_t count, const double* filteredDps = nullptr);
+    void appendSamples(const std::vector<Sample>& samples, const std::vector<double>& filteredDps = {});
+    void clear() override;
+
+    void setRateUnit(RateUnit unit);
+    RateUnit rateUnit() const { return unit_; }
+    void setRawVisible(bool visible);
+    void setFilteredVisible(bool visible);
+    void setTableAngleVisible(bool visible);
+    void setPhasesVisible(bool visible);
+
+    // Following: the time axis spans all data and grows with it (the default). Zoom or pan stops following;
+    // showAll() (or a double-click) resumes it.
+    void showAll();
+    void setVisibleTimeRange(double t0S, double t1S);
+    bool isFollowing() const { return following_; }
+
+    std::size_t sampleCount() const;
+    double firstTimeS() const;
+    double lastTimeS() const;
+    // Points handed to QCustomPlot by the last decimation (all traces): bounded by the width, not the data.
+    std::size_t drawnPointCount() const { return drawnPoints_; }
+    // Current axis ranges (after the last redraw), in the axis units (s, rate unit, deg).
+    void timeRange(double& lo, double& hi) const;
+    void rateRange(double& lo, double& hi) const;
+
+protected:
+    void prepareData(int widthPx) override;
+    void applyColors(const PlotColors& colors) override;
+    void retranslate() override;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> d_;
+    RateUnit unit_ = RateUnit::DegPerHour;
+    bool following_ = true;
+    std::size_t drawnPoints_ = 0;
+};
+
+} // namespace northseek::widgets
