@@ -18,11 +18,11 @@ double wrap360(double deg) {
     return w;
 }
 
-// A phase of length L seconds, begun at the first sample t0, is over once a sample reaches t0 + L - tau/2,
-// i.e. it holds round(L / tau) samples at interval tau. We do not know tau in advance (drivers may change
-// rate), so "reached" is judged with half the last observed interval as tolerance.
-bool phaseOver(double t, double t0, double length, double lastDt) {
-    return t - t0 >= length - 0.5 * lastDt - 1e-9;
+// A phase of length L seconds holds round(L / dt) samples at interval dt, each standing for the dt before the
+// next: it is complete with the sample at t once t - t0 + dt reaches L (half a sample of tolerance). dt is
+// the last observed interval (drivers may change rate), so the count is exact for a steady stream.
+bool phaseOver(double t, double t0, double length, double dt) {
+    return t - t0 + dt >= length - 0.5 * dt - 1e-9;
 }
 } // namespace
 
@@ -244,7 +244,9 @@ bool Sequencer::settleSteady() const {
 }
 
 void Sequencer::markAndRoute(Sample& s) {
-    const double lastDt = (std::isfinite(m_lastT) && s.t_s > m_lastT) ? s.t_s - m_lastT : 0.0;
+    if (std::isfinite(m_lastT) && s.t_s > m_lastT)
+        m_dt = s.t_s - m_lastT;
+    const double lastDt = m_dt;
     m_lastT = s.t_s;
     if (!m_haveFirst) {
         m_firstT = s.t_s;
@@ -291,7 +293,7 @@ void Sequencer::markAndRoute(Sample& s) {
         const double length = m_plan.scheme == Scheme::Positions ? m_plan.dwell_s : planDataTimeS(m_plan);
         s.phase = Phase::Dwell;
         s.position = m_step;
-        if (!std::isfinite(s.table_deg))
+        if (!std::isfinite(s.table_deg) && m_plan.scheme == Scheme::Positions) // a driver that never said
             s.table_deg = m_steps[static_cast<size_t>(m_step)].table_deg;
         m_data.push_back(s);
         if (m_plan.scheme == Scheme::Continuous &&

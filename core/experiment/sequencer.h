@@ -133,6 +133,7 @@ private:
     double m_firstT = 0.0;
     bool m_haveFirst = false;
     double m_lastT;
+    double m_dt = 0.0;           // last sample interval, s
     double m_rotateStartT = 0.0; // continuous: gyro time of the first sample after the rotate command
     double m_rotateStartDeg = 0.0;
     bool m_rotating = false;

@@ -1,0 +1,55 @@
+#pragma once
+// The bench as models only (core/math/noise): a GyroModel and a TurntableModel on one simulated clock,
+// driving a Sequencer synchronously, as fast as the machine computes. `simulate` uses it to write what a run
+// would record without serial or real time; the sequencer's tests use it as the bench. The serial path (`run
+// --sim`) uses the SimulatedBench emulator instead; both go through the same Sequencer, so they mark and
+// record alike.
+#include "core/experiment/sequencer.h"
+#include "core/math/noise/gyro_model.h"
+#include "core/math/noise/turntable_model.h"
+
+#include <QObject>
+
+#include <functional>
+#include <memory>
+
+namespace northseek::experiment {
+
+struct ModelBenchOptions {
+    SensorSpec sensor;        // sensor.rate_hz is the output rate
+    double heading_deg = 0.0; // truth: azimuth of the sensitive axis at table 0
+    double latitude_deg = 29.5;
+    std::uint64_t seed = 1;
+    noise::TurntableParams table; // its seed is replaced by a value derived from `seed`
+    int batchSamples = 20;        // samples per addSamples call (a driver delivers batches too)
+    double maxGyroTimeS = 0.0;    // 0: planGyroTimeS * 2 + 3600 (a guard, never reached by a sane plan)
+};
+
+class ModelBench : public QObject {
+    Q_OBJECT
+public:
+    explicit ModelBench(const ModelBenchOptions& options, QObject* parent = nullptr);
+    ~ModelBench() override;
+
+    // Called before every batch with the simulated time; return false to make the gyro silent for that batch
+    // (a hang-up, as the sequencer sees it). Tests use it to inject faults, pauses and aborts.
+    using Tick = std::function<bool(double t_s)>;
+
+    // Starts `seq` (idle -> connecting -> ...), feeds it until it finishes or the guard time passes; returns
+    // the final state. Synchronous: no event loop needed.
+    Sequencer::State run(Sequencer& seq, const Tick& tick = {});
+
+    double timeS() const { return m_t; }
+    const noise::GyroModel& gyro() const { return *m_gyro; }
+    const noise::TurntableModel& table() const { return *m_table; }
+
+private:
+    ModelBenchOptions m_opt;
+    std::unique_ptr<noise::GyroModel> m_gyro;
+    std::unique_ptr<noise::TurntableModel> m_table;
+    double m_t = 0.0;
+    std::uint64_t m_seq = 0;
+    bool m_moving = false; // a move/stop was commanded and has not been reported finished
+};
+
+} // namespace northseek::experiment

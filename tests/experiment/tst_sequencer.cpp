@@ -1,0 +1,330 @@
+// The sequencer's state machine, driven by the model bench (GyroModel + TurntableModel on one simulated
+// clock): phases and positions on every sample, dwell and settle counted in gyro samples, pause/fault/repeat,
+// abort, failures with reasons, continuous rotation, warm-up, settle detection.
+#include "core/experiment/model_bench.h"
+#include "core/experiment/sequencer.h"
+
+#include <QSignalSpy>
+#include <QtTest>
+
+#include <cmath>
+#include <map>
+
+using namespace northseek;
+using namespace northseek::experiment;
+using State = Sequencer::State;
+
+namespace {
+
+Plan positionsPlan(std::vector<double> angles, double dwell, double settle) {
+    Plan p;
+    p.name = "test";
+    p.scheme = Scheme::Positions;
+    p.positions_deg = std::move(angles);
+    p.dwell_s = dwell;
+    p.settle_s = settle;
+    return p;
+}
+
+ModelBenchOptions benchOptions(double heading = 123.4) {
+    ModelBenchOptions o;
+    o.sensor = *sensorPreset("fog");
+    o.heading_deg = heading;
+    o.latitude_deg = 29.5;
+    o.seed = 42;
+    return o;
+}
+
+// Everything the sequencer emitted, for assertions.
+struct Recorder {
+    std::vector<Sample> samples;
+    std::vector<Event> events;
+    std::vector<State> states;
+    explicit Recorder(Sequencer& seq) {
+        QObject::connect(&seq, &Sequencer::samplesReady, [this](const QVector<Sample>& b) {
+            samples.insert(samples.end(), b.begin(), b.end());
+        });
+        QObject::connect(&seq, &Sequencer::eventRaised, [this](const Event& e) { events.push_back(e); });
+        QObject::connect(&seq, &Sequencer::stateChanged, [this](State s, State) { states.push_back(s); });
+    }
+    std::map<int, long> dwellCount() const {
+        std::map<int, long> n;
+        for (const Sample& s : samples)
+            if (s.phase == Phase::Dwell)
+                ++n[s.position];
+        return n;
+    }
+    long count(Phase ph, int position) const {
+        long n = 0;
+        for (const Sample& s : samples)
+            n += (s.phase == ph && s.position == position);
+        return n;
+    }
+    bool hasEvent(const QString& kind, const QString& text) const {
+        for (const Event& e : events)
+            if (e.kind == kind && e.message.contains(text))
+                return true;
+        return false;
+    }
+};
+
+} // namespace
+
+class TestSequencer : public QObject {
+    Q_OBJECT
+private slots:
+    void fourPositionMarksEverySample() {
+        Sequencer seq(positionsPlan({0, 90, 180, 270}, 3.0, 0.5));
+        Recorder rec(seq);
+        ModelBench bench(benchOptions());
+        QCOMPARE(bench.run(seq), State::Done);
+
+        // States in order: connecting, then per position moving -> settling -> dwelling, then computing,
+        // done.
+        std::vector<State> expected{State::Connecting};
+        for (int i = 0; i < 4; ++i)
+            expected.insert(expected.end(), {State::Moving, State::Settling, State::Dwelling});
+        expected.insert(expected.end(), {State::Computing, State::Done});
+        QCOMPARE(rec.states, expected);
+
+        // Dwell and settle counted in gyro samples: 3 s and 0.5 s at 100 Hz.
+        for (int k = 0; k < 4; ++k) {
+            QCOMPARE(rec.count(Phase::Dwell, k), 300L);
+            QCOMPARE(rec.count(Phase::Settle, k), 50L);
+        }
+        // Every dwell sample carries its position's table angle (encoder reading at the end of the move);
+        // time is strictly increasing and nothing is dropped between batches.
+        double lastT = -1;
+        for (const Sample& s : rec.samples) {
+            QVERIFY(s.t_s > lastT);
+            if (lastT >= 0)
+                QVERIFY(std::fabs(s.t_s - lastT - 0.01) < 1e-9);
+            lastT = s.t_s;
+            if (s.phase == Phase::Dwell)
+                QVERIFY2(std::fabs(s.table_deg - 90.0 * s.position) < 1e-3,
+                         qPrintable(QString::number(s.table_deg)));
+            QVERIFY(s.phase != Phase::Unknown);
+        }
+        QVERIFY(rec.count(Phase::Move, 1) > 0); // 90 deg at 30 deg/s takes ~3 s
+        QCOMPARE(seq.dataSamples().size(), size_t(1200));
+        QVERIFY(rec.hasEvent("move", "move to 270.000 deg"));
+        QVERIFY(rec.hasEvent("position", "position 4/4 at 270.000 deg done: 300 samples"));
+        QCOMPARE(seq.remainingS(), 0.0);
+    }
+
+    // Dwell means follow A cos(psi + theta) + bias: the sequencer assigns samples to the right positions.
+    void dwellMeansFollowTheEarthRate() {
+        const double psi = 30.0;
+        Sequencer seq(positionsPlan({0, 90, 180, 270}, 60.0, 1.0));
+        ModelBench bench(benchOptions(psi));
+        QCOMPARE(bench.run(seq), State::Done);
+        std::map<int, double> sum;
+        std::map<int, long> n;
+        for (const Sample& s : seq.dataSamples()) {
+            sum[s.position] += s.rate_dps;
+            ++n[s.position];
+        }
+        const double A = 7.292115e-5 * 180.0 / M_PI * std::cos(29.5 * M_PI / 180.0);
+        // Four-position differences cancel the bias: (w0 - w180) = 2 A cos psi, (w270 - w90) = 2 A sin psi.
+        const double c = (sum[0] / n[0] - sum[2] / n[2]) / 2.0;
+        const double s = (sum[3] / n[3] - sum[1] / n[1]) / 2.0;
+        // FOG ARW 0.012 deg/sqrt(h) = 2e-4 deg/sqrt(s): mean of 60 s has sigma 2.6e-5 deg/s; allow 5 sigma.
+        QVERIFY2(std::fabs(c - A * std::cos(psi * M_PI / 180.0)) < 1.5e-4, qPrintable(QString::number(c)));
+        QVERIFY2(std::fabs(s - A * std::sin(psi * M_PI / 180.0)) < 1.5e-4, qPrintable(QString::number(s)));
+    }
+
+    void warmUpIsRecordedButNotData() {
+        Plan p = positionsPlan({0, 180}, 1.0, 0.0);
+        p.warmup_s = 2.0;
+        Sequencer seq(p);
+        Recorder rec(seq);
+        ModelBench bench(benchOptions());
+        QCOMPARE(bench.run(seq), State::Done);
+        QCOMPARE(rec.states[1], State::WarmUp);
+        QCOMPARE(rec.count(Phase::Unknown, -1), 200L);
+        QCOMPARE(rec.count(Phase::Settle, 0), 0L);
+        QCOMPARE(rec.count(Phase::Dwell, 1), 100L);
+    }
+
+    void forwardBackVisitsEveryStep() {
+        Plan p = positionsPlan({0, 120, 240}, 0.5, 0.1);
+        p.order = Order::ForwardBack;
+        Sequencer seq(p);
+        Recorder rec(seq);
+        ModelBench bench(benchOptions());
+        QCOMPARE(bench.run(seq), State::Done);
+        const std::vector<double> angles{0, 120, 240, 240, 120, 0};
+        const auto n = rec.dwellCount();
+        QCOMPARE(n.size(), size_t(6));
+        for (const Sample& s : seq.dataSamples())
+            QVERIFY(std::fabs(s.table_deg - angles[static_cast<size_t>(s.position)]) < 1e-3);
+    }
+
+    // A gyro hang-up in the middle of a dwell: paused, the fault and the recovery are events, the position is
+    // repeated in full after the reconnect, and the run goes on to done.
+    void faultPausesAndRepeatsThePosition() {
+        Sequencer seq(positionsPlan({0, 90, 180, 270}, 4.0, 0.5));
+        Recorder rec(seq);
+        ModelBench bench(benchOptions());
+        double lostAt = -1;
+        int lostIn = -1;
+        const State end = bench.run(seq, [&](double t) {
+            if (lostAt < 0 && seq.state() == State::Dwelling && seq.currentPosition() == 2 &&
+                seq.dataSamples().size() > 2 * 400 + 150) {
+                lostAt = t;
+                lostIn = seq.currentPosition();
+                seq.deviceLost("gyro", "hang-up");
+            }
+            const bool silent = lostAt >= 0 && t < lostAt + 5.0;
+            if (lostAt >= 0 && !silent && seq.state() == State::Paused)
+                seq.deviceRestored("gyro");
+            return !silent;
+        });
+        QCOMPARE(end, State::Done);
+        QCOMPARE(lostIn, 2);
+        QVERIFY(rec.hasEvent("fault", "gyro lost: hang-up"));
+        QVERIFY(rec.hasEvent("recovery", "gyro reconnected"));
+        QVERIFY(rec.hasEvent("info", "repeating position 3/4"));
+        QVERIFY(std::find(rec.states.begin(), rec.states.end(), State::Paused) != rec.states.end());
+        const auto n = rec.dwellCount();
+        QCOMPARE(n.at(0), 400L);
+        QCOMPARE(n.at(1), 400L);
+        QVERIFY(n.at(2) > 400L + 100 && n.at(2) < 800L); // the partial dwell plus a full repeat
+        QCOMPARE(n.at(3), 400L);
+        // Samples are never marked with a position while the run is paused.
+        for (const Sample& s : rec.samples)
+            QVERIFY2(s.t_s <= lostAt || s.t_s > lostAt + 4.99 || s.phase != Phase::Dwell,
+                     qPrintable(QStringLiteral("%1 %2").arg(s.t_s, 0, 'g', 17).arg(lostAt, 0, 'g', 17)));
+    }
+
+    void operatorPauseAndResume() {
+        Sequencer seq(positionsPlan({0, 180}, 2.0, 0.0));
+        Recorder rec(seq);
+        ModelBench bench(benchOptions());
+        bool paused = false, resumed = false, pausedState = false;
+        const State end = bench.run(seq, [&](double t) -> bool {
+            if (!paused && seq.state() == State::Dwelling && seq.dataSamples().size() >= 50) {
+                seq.pause();
+                paused = true;
+                pausedState = seq.state() == State::Paused;
+            } else if (paused && !resumed && t > 10.0) {
+                seq.resume();
+                resumed = true;
+            }
+            return true;
+        });
+        QCOMPARE(end, State::Done);
+        QVERIFY(pausedState);
+        QVERIFY(rec.hasEvent("info", "paused by the operator"));
+        const auto n = rec.dwellCount();
+        QVERIFY(n.at(0) >= 250 && n.at(0) <= 260);
+        QCOMPARE(n.at(1), 200L);
+        // Paused samples are recorded without phase or position.
+        QVERIFY(rec.count(Phase::Unknown, -1) > 500);
+    }
+
+    void abortStopsAtOnce() {
+        Sequencer seq(positionsPlan({0, 90, 180, 270}, 5.0, 0.0));
+        Recorder rec(seq);
+        QSignalSpy finished(&seq, &Sequencer::finished);
+        ModelBench bench(benchOptions());
+        const State end = bench.run(seq, [&](double t) {
+            if (t > 6.0)
+                seq.abort("SIGINT");
+            return true;
+        });
+        QCOMPARE(end, State::Aborted);
+        QCOMPARE(finished.size(), 1);
+        QCOMPARE(finished[0][1].toString(), QStringLiteral("SIGINT"));
+        QVERIFY(bench.timeS() < 6.5);
+        QVERIFY(rec.samples.back().t_s < 6.5);
+    }
+
+    void moveErrorFailsWithTheReason() {
+        Sequencer seq(positionsPlan({0, 90}, 1.0, 0.0));
+        QSignalSpy finished(&seq, &Sequencer::finished);
+        seq.start();
+        seq.devicesConnected();
+        QCOMPARE(seq.state(), State::Moving);
+        seq.moveFailed("turntable did not reach 0.000 deg within 20.0 s (at 87.200 deg)");
+        QCOMPARE(seq.state(), State::Failed);
+        QCOMPARE(finished.size(), 1);
+        QVERIFY(finished[0][1].toString().contains("did not reach 0.000 deg"));
+    }
+
+    void noReconnectFailsAfterTheTimeout() {
+        Sequencer::Options o;
+        o.reconnectTimeoutS = 0.2;
+        Sequencer seq(positionsPlan({0, 90}, 1.0, 0.0), o);
+        QSignalSpy finished(&seq, &Sequencer::finished);
+        seq.start();
+        seq.devicesConnected();
+        seq.moveFinished(0.0);
+        QCOMPARE(seq.state(), State::Dwelling);
+        seq.deviceLost("gyro", "read error");
+        QCOMPARE(seq.state(), State::Paused);
+        QTRY_COMPARE_WITH_TIMEOUT(seq.state(), State::Failed, 3000);
+        QCOMPARE(finished[0][1].toString(),
+                 QStringLiteral("gyro did not come back within 0.2 s (read error)"));
+    }
+
+    void connectTimeoutFails() {
+        Sequencer::Options o;
+        o.connectTimeoutS = 0.1;
+        Sequencer seq(positionsPlan({0, 90}, 1.0, 0.0), o);
+        seq.start();
+        QCOMPARE(seq.state(), State::Connecting);
+        QTRY_COMPARE_WITH_TIMEOUT(seq.state(), State::Failed, 3000);
+        QVERIFY(seq.finishMessage().contains("did not connect within 0.1 s"));
+    }
+
+    void continuousRotationAngleModel() {
+        Plan p;
+        p.scheme = Scheme::Continuous;
+        p.positions_deg = {0};
+        p.rate_dps = 20.0;
+        p.revolutions = 2;
+        p.settle_s = 2.0; // spin-up at 60 deg/s^2 takes 1/3 s
+        Sequencer seq(p);
+        Recorder rec(seq);
+        ModelBench bench(benchOptions());
+        QCOMPARE(bench.run(seq), State::Done);
+        QCOMPARE(seq.dataSamples().size(), size_t(3600)); // 720 deg at 20 deg/s = 36 s at 100 Hz
+        // The recorded angle advances at the plan's rate, sample by sample.
+        const auto& d = seq.dataSamples();
+        for (size_t i = 1; i < d.size(); ++i) {
+            double step = d[i].table_deg - d[i - 1].table_deg;
+            if (step < -180)
+                step += 360;
+            QVERIFY(std::fabs(step - 0.2) < 1e-6);
+        }
+        QVERIFY(rec.hasEvent("move", "rotate at 20 deg/s"));
+        QVERIFY(rec.hasEvent("move", "stop rotation"));
+    }
+
+    void settleDetectionEndsEarly() {
+        Plan p = positionsPlan({0, 180}, 1.0, 30.0);
+        p.settle_detect = true;
+        Sequencer seq(p);
+        Recorder rec(seq);
+        ModelBench bench(benchOptions());
+        QCOMPARE(bench.run(seq), State::Done);
+        const long settle = rec.count(Phase::Settle, 1);
+        QVERIFY2(settle >= 100 && settle < 3000, qPrintable(QString::number(settle)));
+    }
+
+    void staticPlanRecordsDuration() {
+        Plan p;
+        p.scheme = Scheme::Static;
+        p.duration_s = 5.0;
+        Sequencer seq(p);
+        Recorder rec(seq);
+        ModelBench bench(benchOptions());
+        QCOMPARE(bench.run(seq), State::Done);
+        QCOMPARE(rec.count(Phase::Dwell, 0), 500L);
+        QCOMPARE(rec.count(Phase::Move, 0), 0L);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestSequencer)
+#include "tst_sequencer.moc"
