@@ -1,0 +1,107 @@
+#pragma once
+// North-finding estimators (METHOD.md section 3). All of them take the same input: the Sample stream (table
+// angle and phase) or the per-position means derived from it, and return a HeadingEstimate with an honest
+// sigma.
+//
+// Signal model (METHOD.md section 2): w = c cos(theta) - s sin(theta) + b(t) + n(t), c = A cos(psi), s = A
+// sin(psi), A = omega_e cos(latitude). Every estimator here recovers (c, s) and their covariance, then psi =
+// atan2(s, c) and var(psi) = (s^2 var_c + c^2 var_s - 2 c s cov_cs) / (c^2 + s^2)^2.
+#include "core/math/noise_model.h"
+#include "core/math/northfinding/heading_estimate.h"
+#include "core/math/sample.h"
+
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace northseek::northfinding {
+
+inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// |latitude| beyond this leaves no horizontal Earth rate worth measuring (and cos -> 0 blows up every ratio).
+inline constexpr double kMaxAbsLatitudeDeg = 89.9;
+
+// Empty when the latitude is usable; otherwise a one-line message for the user.
+std::string validateLatitude(double latitudeDeg);
+
+// ---- Dwell detection (ARCHITECTURE.md "Gyro log CSV") ----
+struct DwellOptions {
+    // Seconds skipped at the start of every position (only used when the stream has no phase marks).
+    double settle_s = 0.0;
+    // Two table angles closer than this (deg) are the same position.
+    double angle_tolerance_deg = 1e-6;
+};
+
+// Splits the stream into dwells and averages each: when any sample carries a phase, dwell samples are exactly
+// those with phase == Dwell; otherwise those whose table_deg equals the previous sample's, after the first
+// settle_s seconds at that position. A dwell ends when the phase leaves Dwell, the table angle or the
+// position index changes. Each dwell is its own PositionMean (repeats of an angle stay separate, in time
+// order). Samples with a non-finite rate or table angle are never dwell samples. sem_dps is the white-noise
+// standard error std/sqrt(n).
+std::vector<PositionMean> positionMeans(const std::vector<Sample>& samples, const DwellOptions& options = {});
+
+// Per sample: 1 when positionMeans() would count it as a dwell sample (for feeding the Kalman filter the same
+// data).
+std::vector<char> dwellMask(const std::vector<Sample>& samples, const DwellOptions& options = {});
+
+// True when every rate and time in the stream is finite; otherwise `where` names the first bad sample.
+bool allFinite(const std::vector<Sample>& samples, std::string* where = nullptr);
+
+// ---- N-position least squares (the paper's sine fit, done right) ----
+enum class DriftModel {
+    Auto, // linear when there are at least 5 dwells (one degree of freedom left), else none
+    None,
+    Linear,    // b0 + b1 (t - t_mid)
+    Quadratic, // + b2 (t - t_mid)^2
+};
+
+struct FitOptions {
+    double latitude_deg = kNaN; // for the amplitude / latitude check; NaN skips the check
+    DriftModel drift = DriftModel::Auto;
+    bool temperature_term = false; // add (T - mean T) as a regressor (needs temp_c in the stream)
+    // With a noise model the fit is generalized least squares with the covariance of the dwell means implied
+    // by the model (white, quantization, bias instability as Gauss-Markov sum, rate random walk): sigma_basis
+    // "noise model". Without, weights are 1/sem^2 and the covariance is inflated by the residual chi-square
+    // per dof when > 1.
+    std::optional<NoiseModel> noise;
+    std::vector<int>
+        excluded_positions; // indices into the means vector, left out of the fit (kept in the output)
+};
+
+HeadingEstimate estimateFit(const std::vector<PositionMean>& means, const FitOptions& options);
+HeadingEstimate estimateFit(const std::vector<Sample>& samples, const FitOptions& options,
+                            const DwellOptions& dwell = {});
+
+// ---- Two-position arccos (paper eq. 9), kept for comparison ----
+// Uses the first dwell and the first later dwell 180 deg from it (means of repeats are pooled).
+// psi + theta1 = acos((w1 - w2) / (2 A)): needs A (latitude, scale factor) exactly, cannot tell east from
+// west (alternative_headings_deg holds the mirror solution), and sigma = ARW / (A sqrt(T) |sin(psi +
+// theta1)|).
+HeadingEstimate estimateTwoPosition(const std::vector<PositionMean>& means, double latitudeDeg);
+
+// ---- Four-position atan2 ----
+// Uses dwells at theta0, theta0 + 90, + 180, + 270 (theta0 = the first dwell's angle; repeats pooled):
+// psi + theta0 = atan2(w270 - w90, w0 - w180). No A needed.
+HeadingEstimate estimateFourPosition(const std::vector<PositionMean>& means, double latitudeDeg);
+
+// ---- Continuous rotation (carouseling) ----
+struct ContinuousOptions {
+    double latitude_deg = kNaN;
+    DriftModel drift = DriftModel::Linear; // Auto means Linear here
+    // Samples used: all with finite rate and table angle whose phase is not Move/Settle (Unknown or Dwell).
+    // Sigma: the larger of the white OLS covariance and the batch-means covariance over whole revolutions
+    // (which sees correlated noise), when there are at least `min_batches` revolutions.
+    int min_batches = 4;
+    int max_batches = 24;
+};
+HeadingEstimate estimateContinuous(const std::vector<Sample>& samples, const ContinuousOptions& options);
+
+// ---- Shared helper ----
+// Fills heading_deg, sigma_deg, ci95, amplitude (+ sigma), latitude_from_amplitude_deg, c/s/var fields, and
+// the amplitude diagnostic when latitudeDeg is finite. `z` is the two-sided 95 % quantile used for the
+// interval.
+void setHeadingFromComponents(HeadingEstimate& e, double c, double s, double varC, double varS, double covCS,
+                              double latitudeDeg, double z = 1.959963984540054);
+
+} // namespace northseek::northfinding

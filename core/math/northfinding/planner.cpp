@@ -1,0 +1,232 @@
+#include "core/math/northfinding/planner.h"
+#include "core/math/northfinding/noise_covariance.h"
+#include "core/math/units.h"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Dense>
+
+#include <cmath>
+#include <cstdio>
+
+namespace northseek::northfinding {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+bool whiteOnly(const NoiseModel& m) {
+    return m.bias_instability_deg_per_h == 0.0 && m.rrw_deg_per_h_per_sqrt_h == 0.0 &&
+           m.quantization_deg == 0.0;
+}
+
+// Table angles of the dwells in order: sweeps alternate forward and back.
+std::vector<double> dwellAngles(const SchemeParameters& p) {
+    std::vector<double> out;
+    if (p.scheme == Scheme::TwoPosition)
+        return {90.0, 270.0}; // the best heading (east/west): the first dwell's axis points east
+    if (p.scheme == Scheme::FourPosition)
+        return {0.0, 90.0, 180.0, 270.0};
+    const int m = std::max(3, p.positions);
+    for (int k = 0; k < std::max(1, p.sweeps); ++k)
+        for (int i = 0; i < m; ++i)
+            out.push_back(360.0 / m * ((k % 2 == 0) ? i : m - 1 - i));
+    return out;
+}
+
+// rms over heading of sigma_psi (rad), from the covariance of (c, s): (var_c + var_s) / (2 A^2).
+double rmsHeadingSigma(double varC, double varS, double a) {
+    return std::sqrt(0.5 * (varC + varS)) / a;
+}
+
+} // namespace
+
+std::string schemeName(Scheme scheme) {
+    switch (scheme) {
+    case Scheme::TwoPosition:
+        return "two-position";
+    case Scheme::FourPosition:
+        return "four-position";
+    case Scheme::NPosition:
+        return "n-position";
+    case Scheme::Continuous:
+        return "continuous";
+    }
+    return "";
+}
+
+double predictSigmaDeg(const SchemeParameters& p, const NoiseModel& noise, double latitudeDeg,
+                       double totalTimeS) {
+    const double a = units::horizontalEarthRateDegPerS(latitudeDeg);
+    if (!(a > 0.0) || !(totalTimeS > 0.0))
+        return kInf;
+    const double arw = units::degPerSqrtHToDegPerSqrtS(noise.arw_deg_per_sqrt_h);
+
+    if (p.scheme == Scheme::Continuous) {
+        const double rotS = totalTimeS - p.overhead_s;
+        const double f = std::fabs(p.rotation_rate_dps) / 360.0;
+        if (!(rotS > 0.0) || !(f > 0.0) || rotS * f < 1.0)
+            return kInf;
+        // Demodulation at the rotation frequency: var(c) = var(s) = 2 S(f_rot) / T (two-sided PSD).
+        return units::radToDeg(std::sqrt(2.0 * twoSidedPsd(noise, f) / rotS) / a);
+    }
+
+    const auto angles = dwellAngles(p);
+    const int d = static_cast<int>(angles.size());
+    const double dwell = totalTimeS / d - p.overhead_s;
+    if (!(dwell > 0.0))
+        return kInf;
+    if (whiteOnly(noise)) {
+        // METHOD.md section 4: two-position ARW / (A sqrt(T)) at east/west, the others ARW sqrt(2 / T) / A.
+        const double t = dwell * d;
+        if (p.scheme == Scheme::TwoPosition)
+            return units::radToDeg(arw / (a * std::sqrt(t)));
+        return units::radToDeg(arw * std::sqrt(2.0 / t) / a);
+    }
+    std::vector<Interval> iv;
+    double t = 0.0;
+    for (int i = 0; i < d; ++i) {
+        t += p.overhead_s;
+        iv.push_back({t, t + dwell});
+        t += dwell;
+    }
+    const Eigen::MatrixXd cov = meanCovariance(noise, iv);
+    if (p.scheme == Scheme::TwoPosition) {
+        // psi near east: sigma = sqrt(var(w1 - w2)) / (2 A).
+        const double v = cov(0, 0) + cov(1, 1) - 2.0 * cov(0, 1);
+        return units::radToDeg(std::sqrt(v) / (2.0 * a));
+    }
+    if (p.scheme == Scheme::FourPosition) {
+        // c' = (w0 - w180) / 2, s' = (w270 - w90) / 2.
+        const double vc = 0.25 * (cov(0, 0) + cov(2, 2) - 2.0 * cov(0, 2));
+        const double vs = 0.25 * (cov(3, 3) + cov(1, 1) - 2.0 * cov(1, 3));
+        return units::radToDeg(rmsHeadingSigma(vc, vs, a));
+    }
+    // N-position: the GLS fit on [cos, -sin, 1, t] (the default linear drift term), covariance (X^T S^-1
+    // X)^-1.
+    Eigen::MatrixXd x(d, 4);
+    const double tmid = 0.5 * t;
+    for (int i = 0; i < d; ++i) {
+        const double th = units::degToRad(angles[i]);
+        x(i, 0) = std::cos(th);
+        x(i, 1) = -std::sin(th);
+        x(i, 2) = 1.0;
+        x(i, 3) = (0.5 * (iv[i].begin_s + iv[i].end_s) - tmid) / units::secondsPerHour;
+    }
+    Eigen::LLT<Eigen::MatrixXd> llt(cov);
+    if (llt.info() != Eigen::Success)
+        return kInf;
+    const Eigen::MatrixXd xw = llt.matrixL().solve(x);
+    const Eigen::MatrixXd info = xw.transpose() * xw;
+    const Eigen::MatrixXd cb = info.ldlt().solve(Eigen::MatrixXd::Identity(4, 4));
+    return units::radToDeg(rmsHeadingSigma(cb(0, 0), cb(1, 1), a));
+}
+
+double timeToTargetS(const SchemeParameters& p, const NoiseModel& noise, double latitudeDeg,
+                     double targetDeg) {
+    if (!(targetDeg > 0.0))
+        return kInf;
+    const double lo = 60.0, hi = 7.0 * 86400.0;
+    const int points = 80;
+    double prevT = lo;
+    for (int k = 0; k < points; ++k) {
+        const double t = lo * std::pow(hi / lo, static_cast<double>(k) / (points - 1));
+        if (predictSigmaDeg(p, noise, latitudeDeg, t) <= targetDeg) {
+            if (k == 0)
+                return t;
+            double a = prevT, b = t; // sigma(a) > target >= sigma(b): bisect in log time
+            for (int it = 0; it < 40; ++it) {
+                const double m = std::sqrt(a * b);
+                (predictSigmaDeg(p, noise, latitudeDeg, m) <= targetDeg ? b : a) = m;
+            }
+            return b;
+        }
+        prevT = t;
+    }
+    return kInf;
+}
+
+PlanPrediction predictScheme(const SchemeParameters& p, const PlanRequest& request) {
+    PlanPrediction out;
+    out.scheme = p.scheme;
+    out.name = schemeName(p.scheme);
+    out.parameters = p;
+    char buf[256];
+    switch (p.scheme) {
+    case Scheme::TwoPosition:
+        std::snprintf(buf, sizeof buf,
+                      "2 positions 180 deg apart at the best heading (axis east or west; near north/south it "
+                      "degrades as 1/|sin psi|), %.0f s per move",
+                      p.overhead_s);
+        break;
+    case Scheme::FourPosition:
+        std::snprintf(buf, sizeof buf, "0/90/180/270 deg, %.0f s per move", p.overhead_s);
+        break;
+    case Scheme::NPosition:
+        std::snprintf(buf, sizeof buf, "%d positions x %d sweep(s)%s, %.0f s per move, linear drift term",
+                      std::max(3, p.positions), std::max(1, p.sweeps),
+                      p.sweeps >= 2 ? " (alternating forward and back)" : "", p.overhead_s);
+        break;
+    case Scheme::Continuous:
+        std::snprintf(buf, sizeof buf, "continuous rotation at %.2f deg/s (%.1f rev/min)",
+                      p.rotation_rate_dps, p.rotation_rate_dps / 6.0);
+        break;
+    }
+    out.description = buf;
+    out.method = whiteOnly(request.noise) ? "closed form" : "covariance model";
+    out.sigma_deg_at_time = predictSigmaDeg(p, request.noise, request.latitude_deg, request.time_s);
+    out.time_to_target_s = timeToTargetS(p, request.noise, request.latitude_deg, request.target_deg);
+    double hi = std::max(4.0 * request.time_s, 3600.0);
+    if (std::isfinite(out.time_to_target_s))
+        hi = std::max(hi, 2.0 * out.time_to_target_s);
+    const double lo = 60.0;
+    for (int k = 0; k < 40; ++k) {
+        const double t = lo * std::pow(hi / lo, k / 39.0);
+        const double s = predictSigmaDeg(p, request.noise, request.latitude_deg, t);
+        if (std::isfinite(s)) {
+            out.time_s.push_back(t);
+            out.sigma_deg.push_back(s);
+        }
+    }
+    return out;
+}
+
+Recommendation recommend(const PlanRequest& request) {
+    Recommendation r;
+    SchemeParameters two{Scheme::TwoPosition, 2, 1, 5.0, 6.0};
+    SchemeParameters four{Scheme::FourPosition, 4, 1, 5.0, 6.0};
+    SchemeParameters npos{Scheme::NPosition, 36, 2, 5.0, 6.0};
+    SchemeParameters cont{Scheme::Continuous, 0, 0, 5.0, 6.0};
+    for (const auto& p : {two, four, npos, cont})
+        r.schemes.push_back(predictScheme(p, request));
+    const bool haveTarget = request.target_deg > 0.0;
+    double best = kInf;
+    for (int i = 0; i < static_cast<int>(r.schemes.size()); ++i) {
+        const double v = haveTarget ? r.schemes[i].time_to_target_s : r.schemes[i].sigma_deg_at_time;
+        if (v < best) {
+            best = v;
+            r.recommended = i;
+        }
+    }
+    char buf[256];
+    if (r.recommended < 0) {
+        r.reason =
+            haveTarget ? "no scheme reaches the target within 7 days with this sensor" : "no scheme applies";
+        // Still point at the smallest sigma at the time budget.
+        double s = kInf;
+        for (int i = 0; i < static_cast<int>(r.schemes.size()); ++i)
+            if (r.schemes[i].sigma_deg_at_time < s) {
+                s = r.schemes[i].sigma_deg_at_time;
+                r.recommended = i;
+            }
+    } else if (haveTarget) {
+        std::snprintf(buf, sizeof buf, "%s reaches %.3g deg fastest (%.0f s)",
+                      r.schemes[r.recommended].name.c_str(), request.target_deg, best);
+        r.reason = buf;
+    } else {
+        std::snprintf(buf, sizeof buf, "%s gives the smallest sigma (%.3g deg) in %.0f s",
+                      r.schemes[r.recommended].name.c_str(), best, request.time_s);
+        r.reason = buf;
+    }
+    return r;
+}
+
+} // namespace northseek::northfinding

@@ -1,0 +1,74 @@
+#pragma once
+// The accuracy planner (METHOD.md section 4): given a noise model and latitude, predict sigma_psi versus
+// total time for each scheme and recommend the fastest one to a target.
+//
+// How each figure is obtained (PlanPrediction::method says which):
+//  - "closed form": white noise only: sigma = ARW sqrt(2 / T) / A for four-/N-position/continuous,
+//    ARW / (A sqrt(T)) for two-position at its best heading (east or west), T = dwell (or rotation) time;
+//  - "covariance model": with bias instability / rate random walk, the exact covariance of the GLS fit
+//  computed
+//    from the covariance of the dwell means (noise_covariance.h) for position schemes, and the PSD at the
+//    rotation frequency, sigma^2 = 2 S(f_rot) / (A^2 T), for continuous rotation (valid for >= 2
+//    revolutions);
+//  - Monte Carlo with the simulated sensor where neither holds (see planner_monte_carlo in the tests / soak).
+#include "core/math/noise_model.h"
+
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace northseek::northfinding {
+
+enum class Scheme { TwoPosition, FourPosition, NPosition, Continuous };
+
+// "two-position" | "four-position" | "n-position" | "continuous" (the plan JSON names).
+std::string schemeName(Scheme scheme);
+
+struct SchemeParameters {
+    Scheme scheme = Scheme::NPosition;
+    int positions = 36;             // n-position: evenly spaced over 360 deg
+    int sweeps = 2;                 // n-position: number of passes; even counts alternate forward and back
+    double overhead_s = 5.0;        // move + settle time per position change (not dwell)
+    double rotation_rate_dps = 6.0; // continuous: table rate (deg/s); 6 deg/s = one revolution a minute
+};
+
+struct PlanRequest {
+    NoiseModel noise;
+    double latitude_deg = 0.0;
+    double target_deg = std::numeric_limits<double>::quiet_NaN(); // NaN: no target
+    double time_s = 7200.0;                                       // the time budget sigma is reported at
+};
+
+struct PlanPrediction {
+    Scheme scheme = Scheme::NPosition;
+    std::string name; // schemeName(scheme)
+    SchemeParameters parameters;
+    std::string description;    // human sentence: "36 positions x 2 sweeps (forward then back), 5 s per move"
+    std::string method;         // "closed form" | "covariance model"
+    std::vector<double> time_s; // sigma versus total time (including moves), for plots
+    std::vector<double> sigma_deg;
+    double sigma_deg_at_time = 0.0;                                    // at PlanRequest::time_s
+    double time_to_target_s = std::numeric_limits<double>::infinity(); // inf when the target is unreachable
+};
+
+// Predicted 1-sigma heading error (deg) of a scheme after totalTimeS (moves included). +inf when the time
+// does not even cover the moves.
+double predictSigmaDeg(const SchemeParameters& scheme, const NoiseModel& noise, double latitudeDeg,
+                       double totalTimeS);
+
+// Shortest total time (s) reaching targetDeg, by bisection over [60 s, 7 days]; +inf when unreachable.
+double timeToTargetS(const SchemeParameters& scheme, const NoiseModel& noise, double latitudeDeg,
+                     double targetDeg);
+
+PlanPrediction predictScheme(const SchemeParameters& scheme, const PlanRequest& request);
+
+// The default candidates (two-position, four-position, n-position 36 x 2 sweeps, continuous at 6 deg/s) and
+// the fastest to the target (or the smallest sigma at time_s when there is no target).
+struct Recommendation {
+    std::vector<PlanPrediction> schemes;
+    int recommended = -1; // index into schemes
+    std::string reason;
+};
+Recommendation recommend(const PlanRequest& request);
+
+} // namespace northseek::northfinding

@@ -1,0 +1,68 @@
+#include "core/recording/estimate_json.h"
+
+#include <QJsonArray>
+#include <QString>
+
+#include <cmath>
+
+namespace northseek::recording {
+namespace {
+
+QJsonValue num(double v) {
+    return std::isfinite(v) ? QJsonValue(v) : QJsonValue(QJsonValue::Null);
+}
+
+} // namespace
+
+QJsonObject headingEstimateToJson(const HeadingEstimate& e) {
+    QJsonObject o;
+    o.insert(QStringLiteral("method"), QString::fromStdString(e.method));
+    o.insert(QStringLiteral("valid"), e.valid);
+    if (!e.valid)
+        o.insert(QStringLiteral("error"), QString::fromStdString(e.error));
+    if (e.valid) {
+        o.insert(QStringLiteral("heading_deg"), num(e.heading_deg));
+        o.insert(QStringLiteral("sigma_deg"), num(e.sigma_deg));
+        o.insert(QStringLiteral("ci95_deg"), QJsonArray{num(e.ci95_low_deg), num(e.ci95_high_deg)});
+        o.insert(QStringLiteral("amplitude_dps"), num(e.amplitude_dps));
+        o.insert(QStringLiteral("amplitude_sigma_dps"), num(e.amplitude_sigma_dps));
+        o.insert(QStringLiteral("latitude_from_amplitude_deg"), num(e.latitude_from_amplitude_deg));
+        o.insert(QStringLiteral("bias_dps"), num(e.bias_dps));
+        o.insert(QStringLiteral("drift_dps_per_h"), num(e.drift_dps_per_h));
+        o.insert(QStringLiteral("sigma_basis"), QString::fromStdString(e.sigma_basis));
+        o.insert(QStringLiteral("chi2_per_dof"), num(e.chi2_per_dof));
+        o.insert(QStringLiteral("dof"), e.dof);
+        o.insert(QStringLiteral("total_time_s"), num(e.total_time_s));
+        if (!e.alternative_headings_deg.empty()) {
+            QJsonArray alt;
+            for (double a : e.alternative_headings_deg)
+                alt.append(num(a));
+            o.insert(QStringLiteral("alternative_headings_deg"), alt);
+        }
+    }
+    o.insert(QStringLiteral("latitude_deg"), num(e.latitude_deg));
+    QJsonArray positions;
+    for (const auto& p : e.positions) {
+        QJsonObject po;
+        po.insert(QStringLiteral("table_deg"), num(p.table_deg));
+        po.insert(QStringLiteral("mean_rate_dps"), num(p.mean_rate_dps));
+        po.insert(QStringLiteral("samples"), static_cast<qint64>(p.samples));
+        po.insert(QStringLiteral("sem_dps"), num(p.sem_dps));
+        po.insert(QStringLiteral("t_mid_s"), num(p.t_mid_s));
+        po.insert(QStringLiteral("duration_s"), num(p.duration_s));
+        po.insert(QStringLiteral("residual_dps"), num(p.residual_dps));
+        if (std::isfinite(p.mean_temp_c))
+            po.insert(QStringLiteral("mean_temp_c"), p.mean_temp_c);
+        if (p.position >= 0)
+            po.insert(QStringLiteral("position"), p.position);
+        positions.append(po);
+    }
+    o.insert(QStringLiteral("positions"), positions);
+    QJsonArray diagnostics;
+    for (const auto& d : e.diagnostics)
+        diagnostics.append(QString::fromStdString(d));
+    o.insert(QStringLiteral("diagnostics"), diagnostics);
+    return o;
+}
+
+} // namespace northseek::recording
