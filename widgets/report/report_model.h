@@ -1,0 +1,95 @@
+#pragma once
+// What a report says, gathered once from a session folder; the document builder, the plots and the exports
+// all read this and nothing else. Internal to widgets/report (report.h is the public API).
+#include "core/math/noise_model.h"
+#include "core/math/northfinding/heading_estimate.h"
+#include "core/math/sample.h"
+
+#include <QJsonObject>
+#include <QString>
+#include <QStringList>
+
+#include <functional>
+#include <limits>
+#include <vector>
+
+namespace northseek::report {
+
+inline constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+
+struct EventRow {
+    double t_s = nan; // gyro clock, when the log has it
+    QString wall;     // wall-clock time as logged
+    QString kind;     // state | fault | recovery | move | ... (as logged)
+    QString message;
+    bool fault = false;    // a fault, error, hang-up or timeout
+    bool recovery = false; // a reconnect / resume / repeat after a fault
+};
+
+struct DeviceRow {
+    QString role, model, identity, port, protocol;
+};
+
+struct MethodResult {
+    HeadingEstimate estimate;
+    QJsonObject json;      // the analyze JSON of this method, as recorded (or as recomputed)
+    bool recorded = false; // from session.json (true) or computed here from samples.csv (false)
+};
+
+struct AllanSummary {
+    bool ok = false;
+    QString message; // why not (too few samples, ...)
+    QString deviation = QStringLiteral("oadev");
+    std::vector<double> tau, dev, ciLow, ciHigh; // s, deg/s
+    double confidenceLevel = 0.683;
+    bool fitOk = false;
+    NoiseModel model, sigma;       // fitted terms and their 1-sigma
+    std::vector<double> fittedDev; // model ADEV at each tau
+    double chi2PerDof = nan;
+    double samplesUsed = 0;
+};
+
+struct ConvergencePoint {
+    double t_s = 0.0;         // dwell time so far
+    double heading_deg = nan; // estimate from the positions so far
+    double sigma_deg = nan;
+    double predicted_sigma_deg = nan; // planner: ARW sqrt(2/T) / A (METHOD.md section 4)
+};
+
+struct ReportModel {
+    QString dir, sessionId, title, startTime, endTime, notes, softwareVersion, sensor;
+    QString planName, planScheme, planSummary;
+    double latitude_deg = nan;
+    QJsonObject session; // session.json as read
+    std::vector<DeviceRow> devices;
+    std::vector<MethodResult> methods;
+    int primary = -1; // index into methods of the headline result; -1: none (static session)
+
+    std::vector<Sample> samples;
+    bool hasTable = false;
+    double tau0_s = 0.0, duration_s = 0.0;
+    std::vector<double> filteredRate; // paper filter over the raw rate (same length as samples, or empty)
+    QString filterName;
+
+    std::vector<EventRow> events;
+    AllanSummary allan;
+    std::vector<ConvergencePoint> convergence;
+    bool isStatic = false;      // a static Allan session: the report is the noise characterization
+    QStringList notesForReader; // things the reader should know (data gaps, missing parts)
+
+    const MethodResult* primaryResult() const { return primary >= 0 ? &methods[size_t(primary)] : nullptr; }
+};
+
+using Progress = std::function<void(double, const QString&)>;
+
+// Reads session.json, samples.csv and events.csv and computes what the report shows. False with a one-line
+// *error when the folder cannot make a report (no session.json, unreadable JSON, ...).
+bool loadReportModel(const QString& sessionDir, ReportModel* model, QString* error,
+                     const Progress& progress = {});
+
+// Numbers as every output writes them, so that PDF, HTML, CSV and the tests agree.
+QString formatHeading(double deg); // "123.46"
+QString formatSigma(double deg);   // "1.23"
+QString formatNumber(double v, int significant = 4);
+
+} // namespace northseek::report
