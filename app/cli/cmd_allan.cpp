@@ -1,14 +1,266 @@
+// northseek-cli allan: Allan deviation (or another SP 1065 deviation) of a gyro log or session, with
+// confidence intervals and the IEEE 952 noise model. Exit 0 ok, 2 usage error, 3 bad input (one line:
+// FILE:LINE: problem).
 #include "app/cli/cli_support.h"
 #include "app/cli/commands.h"
+#include "core/math/allan/allan.h"
+#include "core/math/allan/noise_fit.h"
+#include "core/recording/gyro_log.h"
+
+#include <QElapsedTimer>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+
+#include <cmath>
+#include <cstdio>
 
 namespace northseek::cli {
 
-// Placeholder until issue #3 lands: answers --help and says plainly that the command is not there yet.
+namespace {
+
+const QString command = QStringLiteral("allan");
+
+QJsonValue num(double v) {
+    return std::isfinite(v) ? QJsonValue(v) : QJsonValue(QJsonValue::Null);
+}
+
+QJsonArray array(const std::vector<double>& v) {
+    QJsonArray a;
+    for (double x : v)
+        a.append(num(x));
+    return a;
+}
+
+QJsonObject noiseObject(const NoiseModel& m) {
+    QJsonObject o;
+    o.insert(QStringLiteral("quantization_deg"), num(m.quantization_deg));
+    o.insert(QStringLiteral("arw_deg_per_sqrt_h"), num(m.arw_deg_per_sqrt_h));
+    o.insert(QStringLiteral("bias_instability_deg_per_h"), num(m.bias_instability_deg_per_h));
+    o.insert(QStringLiteral("rrw_deg_per_h_per_sqrt_h"), num(m.rrw_deg_per_h_per_sqrt_h));
+    o.insert(QStringLiteral("rate_ramp_deg_per_h2"), num(m.rate_ramp_deg_per_h2));
+    return o;
+}
+
+QJsonValue readout(const allan::SlopeReadout& r) {
+    if (!r.valid)
+        return QJsonValue(QJsonValue::Null);
+    QJsonObject o;
+    o.insert(QStringLiteral("value"), num(r.value));
+    o.insert(QStringLiteral("tau_s"), num(r.tau_s));
+    return o;
+}
+
+QString fmt(double v) {
+    return QString::number(v, 'e', 4);
+}
+
+} // namespace
+
 int runAllan(const QStringList& args) {
     QCommandLineParser parser;
-    if (const int rc = parseOrExit(parser, QStringLiteral("allan"), QStringLiteral("(arrives with issue #3)"), args); rc >= 0)
+    parser.addPositionalArgument(
+        QStringLiteral("FILE"),
+        QStringLiteral("Gyro log CSV (t_s,rate_dps,...; or one column of rates) or session "
+                       "folder."));
+    const QCommandLineOption rateHz(QStringLiteral("rate-hz"),
+                                    QStringLiteral("Sample rate when the file has no t_s column."),
+                                    QStringLiteral("F"));
+    const QCommandLineOption column(QStringLiteral("column"),
+                                    QStringLiteral("Rate column (default rate_dps)."), QStringLiteral("NAME"),
+                                    QStringLiteral("rate_dps"));
+    const QCommandLineOption deviation(
+        QStringLiteral("deviation"),
+        QStringLiteral("oadev (default), adev, mdev, hdev, ohdev, tdev or totdev."), QStringLiteral("KIND"),
+        QStringLiteral("oadev"));
+    const QCommandLineOption taus(
+        QStringLiteral("taus"),
+        QStringLiteral("Cluster sizes: octave (default), decade, log:N, all, or a list "
+                       "m1,m2,... (tau = m / rate)."),
+        QStringLiteral("GRID"), QStringLiteral("octave"));
+    const QCommandLineOption confidence(
+        QStringLiteral("confidence"),
+        QStringLiteral("Two-sided probability of the intervals (default 0.683)."), QStringLiteral("P"),
+        QStringLiteral("0.683"));
+    const QCommandLineOption threads(QStringLiteral("threads"),
+                                     QStringLiteral("Threads (default: all cores)."), QStringLiteral("N"),
+                                     QStringLiteral("0"));
+    const QCommandLineOption nonUniform(QStringLiteral("allow-non-uniform"),
+                                        QStringLiteral("Accept irregular t_s (uses the mean interval)."));
+    const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Write JSON instead of a table."));
+    parser.addOptions({rateHz, column, deviation, taus, confidence, threads, nonUniform, json});
+    if (const int rc =
+            parseOrExit(parser, command,
+                        QStringLiteral("Allan deviation, confidence intervals and IEEE 952 noise model of a "
+                                       "gyro log."),
+                        args);
+        rc >= 0)
         return rc;
-    return fail(QStringLiteral("allan"), QStringLiteral("this command is not in this build yet (issue #3)"), UsageError);
+
+    const QStringList pos = parser.positionalArguments();
+    if (pos.size() != 1)
+        return fail(command, QStringLiteral("give exactly one FILE (see --help)"), UsageError);
+    const auto kind = allan::parseDeviation(parser.value(deviation).toStdString());
+    if (!kind)
+        return fail(command,
+                    QStringLiteral("unknown deviation '%1' (oadev, adev, mdev, hdev, ohdev, tdev, totdev)")
+                        .arg(parser.value(deviation)),
+                    UsageError);
+    std::string gridError;
+    const std::string gridSpec = parser.value(taus).toStdString();
+    if (!allan::parseTauGrid(gridSpec, 1, &gridError))
+        return fail(command, QString::fromStdString(gridError), UsageError);
+    bool ok = true;
+    const double level = parser.value(confidence).toDouble(&ok);
+    if (!ok || !(level > 0.0 && level < 1.0))
+        return fail(command, QStringLiteral("--confidence must be between 0 and 1"), UsageError);
+    const int threadCount = parser.value(threads).toInt(&ok);
+    if (!ok || threadCount < 0)
+        return fail(command, QStringLiteral("--threads must be a whole number >= 0"), UsageError);
+
+    recording::ReadOptions ro;
+    if (parser.isSet(rateHz)) {
+        ro.rateHz = parser.value(rateHz).toDouble(&ok);
+        if (!ok || !(ro.rateHz > 0.0) || !std::isfinite(ro.rateHz))
+            return fail(command, QStringLiteral("--rate-hz must be a positive number"), UsageError);
+    }
+    ro.rateColumn = parser.value(column).toStdString();
+    ro.allowNonUniform = parser.isSet(nonUniform);
+    // Progress on the terminal only when reading takes over a second.
+    QElapsedTimer clock;
+    clock.start();
+    bool progressShown = false;
+    const std::string file = pos.first().toStdString();
+    ro.progress = [&](double f) {
+        if (clock.elapsed() < 1000)
+            return;
+        std::fprintf(stderr, "\rnorthseek-cli allan: reading %s: %3.0f %%", file.c_str(), 100.0 * f);
+        std::fflush(stderr);
+        progressShown = true;
+    };
+    auto result = recording::readGyroLog(file, ro);
+    if (progressShown)
+        std::fprintf(stderr, "\n");
+    if (auto* err = std::get_if<recording::LogError>(&result))
+        return fail(command, QString::fromStdString(err->message), BadInput);
+    const recording::GyroLog& log = std::get<recording::GyroLog>(result);
+    const std::vector<double> rates = recording::rates(log);
+
+    const long maxM = allan::maxClusterSize(*kind, rates.size());
+    const auto grid = allan::parseTauGrid(gridSpec, maxM, &gridError);
+    allan::AllanOptions ao;
+    ao.confidenceLevel = level;
+    ao.threads = threadCount;
+    const allan::AllanCurve curve = allan::allanDeviation(rates, log.tau0_s, *grid, *kind, ao);
+    if (curve.empty())
+        return fail(command,
+                    QStringLiteral("%1: %2 samples leave no cluster size for %3 on grid '%4'")
+                        .arg(QString::fromStdString(log.path))
+                        .arg(rates.size())
+                        .arg(QString::fromLatin1(allan::deviationName(*kind).data()))
+                        .arg(QString::fromStdString(gridSpec)),
+                    BadInput);
+    // The IEEE 952 model is defined on the Allan variance: other deviations are fitted on the OADEV curve.
+    const bool allanType = *kind == allan::Deviation::OADEV || *kind == allan::Deviation::ADEV ||
+                           *kind == allan::Deviation::TOTDEV;
+    const allan::AllanCurve fitCurve =
+        allanType ? curve
+                  : allan::allanDeviation(
+                        rates, log.tau0_s,
+                        *allan::parseTauGrid(gridSpec,
+                                             allan::maxClusterSize(allan::Deviation::OADEV, rates.size())),
+                        allan::Deviation::OADEV, ao);
+    const allan::NoiseFit fit = allan::fitNoiseModel(fitCurve);
+
+    if (parser.isSet(json)) {
+        QJsonObject o;
+        o.insert(QStringLiteral("file"), QString::fromStdString(log.path));
+        o.insert(QStringLiteral("deviation"), QString::fromLatin1(allan::deviationName(*kind).data()));
+        o.insert(QStringLiteral("samples"), static_cast<double>(rates.size()));
+        o.insert(QStringLiteral("tau0_s"), num(log.tau0_s));
+        o.insert(QStringLiteral("confidence"), num(level));
+        o.insert(QStringLiteral("tau_s"), array(curve.tau));
+        o.insert(QStringLiteral("dev"), array(curve.dev));
+        o.insert(QStringLiteral("ci_low"), array(curve.ciLow));
+        o.insert(QStringLiteral("ci_high"), array(curve.ciHigh));
+        o.insert(QStringLiteral("edf"), array(curve.edf));
+        QJsonArray alpha;
+        for (auto t : curve.noiseType)
+            alpha.append(allan::alphaOf(t));
+        o.insert(QStringLiteral("noise_alpha"), alpha);
+        if (fit.ok) {
+            o.insert(QStringLiteral("noise"), noiseObject(fit.model));
+            o.insert(QStringLiteral("noise_sigma"), noiseObject(fit.sigma));
+        } else {
+            o.insert(QStringLiteral("noise"), QJsonValue(QJsonValue::Null));
+            o.insert(QStringLiteral("noise_sigma"), QJsonValue(QJsonValue::Null));
+        }
+        QJsonObject f;
+        f.insert(QStringLiteral("ok"), fit.ok);
+        f.insert(QStringLiteral("message"), QString::fromStdString(fit.message));
+        f.insert(QStringLiteral("fitted_on"),
+                 QString::fromLatin1(allan::deviationName(fitCurve.kind).data()));
+        f.insert(QStringLiteral("chi2_per_dof"), num(fit.chi2PerDof));
+        f.insert(QStringLiteral("tau_s"), array(fit.tau));
+        f.insert(QStringLiteral("dev"), array(fit.fittedDev));
+        QJsonObject readouts;
+        readouts.insert(QStringLiteral("quantization_deg"), readout(fit.readQ));
+        readouts.insert(QStringLiteral("arw_deg_per_sqrt_h"), readout(fit.readN));
+        readouts.insert(QStringLiteral("bias_instability_deg_per_h"), readout(fit.readB));
+        readouts.insert(QStringLiteral("rrw_deg_per_h_per_sqrt_h"), readout(fit.readK));
+        readouts.insert(QStringLiteral("rate_ramp_deg_per_h2"), readout(fit.readR));
+        f.insert(QStringLiteral("slope_readouts"), readouts);
+        o.insert(QStringLiteral("fit"), f);
+        printOut(QString::fromUtf8(QJsonDocument(o).toJson(QJsonDocument::Indented)));
+        return Ok;
+    }
+
+    const bool tdev = *kind == allan::Deviation::TDEV;
+    QString text = QStringLiteral("%1 of %2: %3 samples at %4 s (%5 Hz); %6 % intervals\n\n")
+                       .arg(QString::fromLatin1(allan::deviationName(*kind).data()).toUpper(),
+                            QString::fromStdString(log.path))
+                       .arg(rates.size())
+                       .arg(log.tau0_s, 0, 'g', 6)
+                       .arg(1.0 / log.tau0_s, 0, 'g', 6)
+                       .arg(level * 100.0, 0, 'g', 3);
+    text += QStringLiteral("%1 %2 %3 %4 %5  %6\n")
+                .arg(QStringLiteral("tau_s"), 12)
+                .arg(tdev ? QStringLiteral("dev_deg") : QStringLiteral("dev_dps"), 12)
+                .arg(QStringLiteral("ci_low"), 12)
+                .arg(QStringLiteral("ci_high"), 12)
+                .arg(QStringLiteral("edf"), 10)
+                .arg(QStringLiteral("noise"));
+    for (std::size_t i = 0; i < curve.tau.size(); ++i)
+        text += QStringLiteral("%1 %2 %3 %4 %5  %6\n")
+                    .arg(curve.tau[i], 12, 'g', 6)
+                    .arg(fmt(curve.dev[i]), 12)
+                    .arg(fmt(curve.ciLow[i]), 12)
+                    .arg(fmt(curve.ciHigh[i]), 12)
+                    .arg(curve.edf[i], 10, 'g', 4)
+                    .arg(QString::fromLatin1(allan::noiseTypeName(curve.noiseType[i]).data()));
+    text += QStringLiteral("\nNoise model (IEEE 952 fit on the %1 curve, 1-sigma):\n")
+                .arg(QString::fromLatin1(allan::deviationName(fitCurve.kind).data()).toUpper());
+    if (!fit.ok) {
+        text += QStringLiteral("  not available: %1\n").arg(QString::fromStdString(fit.message));
+    } else {
+        auto row = [&](const char* name, double v, double s, const char* unit) {
+            text += QStringLiteral("  %1 %2 +- %3 %4\n")
+                        .arg(QString::fromLatin1(name), -22)
+                        .arg(fmt(v))
+                        .arg(fmt(s))
+                        .arg(QString::fromLatin1(unit));
+        };
+        row("quantization Q", fit.model.quantization_deg, fit.sigma.quantization_deg, "deg");
+        row("angle random walk N", fit.model.arw_deg_per_sqrt_h, fit.sigma.arw_deg_per_sqrt_h, "deg/sqrt(h)");
+        row("bias instability B", fit.model.bias_instability_deg_per_h, fit.sigma.bias_instability_deg_per_h,
+            "deg/h");
+        row("rate random walk K", fit.model.rrw_deg_per_h_per_sqrt_h, fit.sigma.rrw_deg_per_h_per_sqrt_h,
+            "deg/h/sqrt(h)");
+        row("rate ramp R", fit.model.rate_ramp_deg_per_h2, fit.sigma.rate_ramp_deg_per_h2, "deg/h^2");
+        text += QStringLiteral("  (chi2/dof %1)\n").arg(fit.chi2PerDof, 0, 'g', 3);
+    }
+    printOut(text);
+    return Ok;
 }
 
 } // namespace northseek::cli

@@ -67,10 +67,9 @@ struct AllanCurve {
 };
 
 // --- tau grids (cluster sizes m; tau = m * tau0) ---
-// Largest cluster size for `samples` rate samples such that each point keeps at least a few degrees of
-// freedom: the span needed (2m for Allan-type, 3m for Hadamard-type) fits at least 4.5 times into the record,
-// i.e. m <= samples / 9 (Allan) or samples / 13.5 (Hadamard); at least 1 whenever the deviation is defined at
-// all.
+// Largest cluster size of the built-in grids for `samples` rate samples, so that each point keeps enough
+// degrees of freedom: at least 10 clusters fit into the record (m <= samples / 10), and at least 1 whenever
+// the deviation is defined at all (3 samples for Allan-type, 4 for Hadamard-type deviations).
 long maxClusterSize(Deviation kind, std::size_t samples);
 std::vector<long> octaveGrid(long maxM);          // 1, 2, 4, 8, ...
 std::vector<long> decadeGrid(long maxM);          // 1, 2, 4, 10, 20, 40, 100, ...

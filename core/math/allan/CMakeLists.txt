@@ -1,0 +1,6 @@
+# core/math/allan: Allan deviation engine (batch, streaming) and IEEE-952 noise fit. Pure C++17, no Qt.
+add_library(northseek_allan STATIC
+    allan.h allan.cpp noise_id.h confidence.cpp noise_fit.h noise_fit.cpp streaming.h streaming.cpp)
+target_include_directories(northseek_allan PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(northseek_allan PUBLIC northseek_math Threads::Threads)
+northseek_target_warnings(northseek_allan)

@@ -1,0 +1,355 @@
+// IEEE Std 952 noise-model fit of an Allan curve (METHOD.md section 5).
+//
+// Model: AVAR(tau) = sum_{n=-2..2} C_n tau^n, C_n >= 0. Estimator: iteratively reweighted least squares with
+// the variance of each point from its own edf, var(AVAR_i) = 2 AVAR_i^2 / edf_i, evaluated at the model (so
+// low points do not pull the fit down); the non-negativity constraint by exhaustive search over the 31 active
+// sets (exact NNLS for 5 unknowns).
+//
+// Uncertainty: the points of an overlapping Allan curve are strongly correlated (neighbours share most of
+// their data), so (A^T W A)^-1 would claim far too much. We take the sandwich covariance of this very
+// estimator, Cov(C) = L Cov(AVAR) L^T, L = (A^T W A)^-1 A^T W, with Cov(AVAR_i, AVAR_j) = rho_ij sigma_i
+// sigma_j: sigma_i from the edf and rho_ij from the spectral formula for quadratic estimators of a Gaussian
+// process,
+//   cov(AVAR_i, AVAR_j) ~ (1/T) int_0^fh P_i(f) P_j(f) df,   P_i(f) = S_y(f) 2 sin^4(pi f tau_i) / (pi f
+//   tau_i)^2,
+// with the one-sided rate PSD S_y of the fitted model (h2 f^2 + h0 + h-1 / f + h-2 / f^2; IEEE 952 Annex C).
+// Above f = 4 / tau_i the oscillating sin^4 is replaced by its mean 3/8 (sin^8 by 35/128 on the diagonal).
+#include "core/math/allan/noise_fit.h"
+#include "core/math/units.h"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace northseek::allan {
+
+namespace {
+
+constexpr double pi = units::pi;
+constexpr double ln2 = 0.69314718055994531;
+
+struct Solve {
+    bool ok = false;
+    std::array<double, termCount> c{};
+    std::array<bool, termCount> active{};
+    double chi2 = std::numeric_limits<double>::infinity();
+};
+
+// Weighted LS on the columns in `mask`, scaled to unit norm first (tau^n spans 20 orders of magnitude).
+Solve solveSubset(const Eigen::MatrixXd& a, const Eigen::VectorXd& y, const Eigen::VectorXd& sigma,
+                  unsigned mask) {
+    Solve s;
+    std::vector<int> cols;
+    for (int n = 0; n < termCount; ++n)
+        if (mask & (1u << n))
+            cols.push_back(n);
+    const Eigen::Index p = static_cast<Eigen::Index>(y.size());
+    if (static_cast<Eigen::Index>(cols.size()) > p)
+        return s;
+    Eigen::MatrixXd aw(p, static_cast<Eigen::Index>(cols.size()));
+    Eigen::VectorXd scale(static_cast<Eigen::Index>(cols.size()));
+    for (std::size_t k = 0; k < cols.size(); ++k) {
+        const Eigen::Index kk = static_cast<Eigen::Index>(k);
+        aw.col(kk) = a.col(cols[k]).cwiseQuotient(sigma);
+        scale(kk) = aw.col(kk).norm();
+        if (!(scale(kk) > 0.0))
+            return s;
+        aw.col(kk) /= scale(kk);
+    }
+    const Eigen::VectorXd yw = y.cwiseQuotient(sigma);
+    const Eigen::VectorXd sol = aw.colPivHouseholderQr().solve(yw);
+    for (std::size_t k = 0; k < cols.size(); ++k) {
+        const double v = sol(static_cast<Eigen::Index>(k)) / scale(static_cast<Eigen::Index>(k));
+        if (!(v >= 0.0) || !std::isfinite(v))
+            return s;
+        s.c[static_cast<std::size_t>(cols[k])] = v;
+        s.active[static_cast<std::size_t>(cols[k])] = true;
+    }
+    Eigen::VectorXd cv(termCount);
+    for (int n = 0; n < termCount; ++n)
+        cv(n) = s.c[static_cast<std::size_t>(n)];
+    s.chi2 = ((a * cv - y).cwiseQuotient(sigma)).squaredNorm();
+    s.ok = true;
+    return s;
+}
+
+Solve nnls(const Eigen::MatrixXd& a, const Eigen::VectorXd& y, const Eigen::VectorXd& sigma) {
+    Solve best;
+    for (unsigned mask = 1; mask < (1u << termCount); ++mask) {
+        Solve s = solveSubset(a, y, sigma, mask);
+        // Prefer fewer terms when chi2 is equal to rounding (a zero coefficient is not a term).
+        if (s.ok && s.chi2 < best.chi2 * (1.0 - 1e-12))
+            best = s;
+    }
+    return best;
+}
+
+// Correlation matrix of the AVAR estimates at taus `tau` for the model with coefficients c (see the header
+// comment). tau0 gives the Nyquist frequency; terms gives the record length behind each point.
+Eigen::MatrixXd avarCorrelation(const std::vector<double>& tau, const std::array<double, termCount>& c,
+                                double tau0) {
+    const Eigen::Index p = static_cast<Eigen::Index>(tau.size());
+    const double fh = 0.5 / tau0;
+    const double h2 = c[Quantization] * 4.0 * pi * pi / (3.0 * fh);
+    const double h0 = 2.0 * c[AngleRandomWalk];
+    const double hm1 = c[BiasInstability] / (2.0 * ln2);
+    const double hm2 = 3.0 * c[RateRandomWalk] / (2.0 * pi * pi);
+    // Rate ramp is deterministic: it adds no estimation noise. If nothing random is left, use white FM.
+    const bool none = !(h2 > 0.0 || h0 > 0.0 || hm1 > 0.0 || hm2 > 0.0);
+    const double tauMax = *std::max_element(tau.begin(), tau.end());
+    const double flo = 1e-3 / tauMax;
+    constexpr double step = 0.01; // in ln f
+    const int nf = static_cast<int>(std::ceil(std::log(fh / flo) / step)) + 1;
+    Eigen::MatrixXd pm(p, nf); // P_i(f) * sqrt(weight)
+    Eigen::MatrixXd pd(p, nf); // the same with the exact oscillation, for the diagonal
+    for (int k = 0; k < nf; ++k) {
+        const double f = flo * std::exp(step * k);
+        const double w = (k == 0 || k == nf - 1 ? 0.5 : 1.0) * step * f; // trapezoid in ln f: df = f dln f
+        const double s = none ? 1.0 : h2 * f * f + h0 + hm1 / f + hm2 / (f * f);
+        for (Eigen::Index i = 0; i < p; ++i) {
+            const double u = pi * f * tau[static_cast<std::size_t>(i)];
+            const double osc = u < 4.0 * pi ? std::pow(std::sin(u), 4) : 3.0 / 8.0;
+            const double val = s * 2.0 * osc / (u * u) * std::sqrt(w);
+            pm(i, k) = val;
+            pd(i, k) = u < 4.0 * pi ? val : val * std::sqrt(35.0 / 128.0) / (3.0 / 8.0);
+        }
+    }
+    Eigen::MatrixXd cov = pm * pm.transpose();
+    for (Eigen::Index i = 0; i < p; ++i)
+        cov(i, i) = pd.row(i).squaredNorm();
+    Eigen::MatrixXd rho(p, p);
+    for (Eigen::Index i = 0; i < p; ++i)
+        for (Eigen::Index j = 0; j < p; ++j)
+            rho(i, j) = cov(i, j) / std::sqrt(cov(i, i) * cov(j, j));
+    return rho;
+}
+
+// Converts C_n (and its sigma) to the NoiseModel field of term n. Below one sigma (or at zero) the sigma is
+// the value C_n + sigma would give: a 1-sigma detection limit rather than the (undefined) slope of sqrt at 0.
+double termValue(int n, double cn) {
+    using namespace units;
+    const double v = std::sqrt(std::max(0.0, cn));
+    switch (n) {
+    case Quantization:
+        return v / std::sqrt(3.0); // C_-2 = 3 Q^2
+    case AngleRandomWalk:
+        return degPerSqrtSToDegPerSqrtH(v); // C_-1 = N^2
+    case BiasInstability:
+        return degPerSToDegPerH(v / biasInstabilityFloorFactor); // C_0 = (0.664 B)^2
+    case RateRandomWalk:
+        return degPerSPerSqrtSToDegPerHPerSqrtH(v * std::sqrt(3.0)); // C_1 = K^2 / 3
+    case RateRamp:
+        return degPerS2ToDegPerH2(v * std::sqrt(2.0)); // C_2 = R^2 / 2
+    }
+    return 0.0;
+}
+
+double termSigma(int n, double cn, double sc) {
+    if (!(sc > 0.0))
+        return 0.0;
+    if (cn > sc) // delta method: d sqrt(C) = dC / (2 sqrt(C))
+        return termValue(n, cn) * sc / (2.0 * cn);
+    return termValue(n, cn + sc) - termValue(n, cn);
+}
+
+void setField(NoiseModel& m, int n, double v) {
+    switch (n) {
+    case Quantization:
+        m.quantization_deg = v;
+        break;
+    case AngleRandomWalk:
+        m.arw_deg_per_sqrt_h = v;
+        break;
+    case BiasInstability:
+        m.bias_instability_deg_per_h = v;
+        break;
+    case RateRandomWalk:
+        m.rrw_deg_per_h_per_sqrt_h = v;
+        break;
+    case RateRamp:
+        m.rate_ramp_deg_per_h2 = v;
+        break;
+    }
+}
+
+// Single-slope readout: the points whose local log-log slope is within 0.15 of `slope`; the line of that
+// slope through them (least squares in log dev), evaluated at tauRead. Returns the ADEV value there.
+SlopeReadout readSlope(const AllanCurve& c, double slope, double tauRead) {
+    SlopeReadout r;
+    const std::size_t p = c.tau.size();
+    if (p < 3)
+        return r;
+    double sum = 0.0, tauSum = 0.0;
+    int used = 0;
+    for (std::size_t i = 0; i < p; ++i) {
+        const std::size_t a = i == 0 ? 0 : i - 1, b = std::min(p - 1, i + 1);
+        if (!(c.dev[a] > 0.0) || !(c.dev[b] > 0.0) || a == b)
+            continue;
+        const double local = std::log(c.dev[b] / c.dev[a]) / std::log(c.tau[b] / c.tau[a]);
+        if (std::fabs(local - slope) < 0.15 && c.dev[i] > 0.0) {
+            sum += std::log(c.dev[i]) - slope * std::log(c.tau[i]);
+            tauSum += std::log(c.tau[i]);
+            ++used;
+        }
+    }
+    if (used == 0)
+        return r;
+    r.valid = true;
+    r.value = std::exp(sum / used + slope * std::log(tauRead));
+    r.tau_s = std::exp(tauSum / used);
+    return r;
+}
+
+} // namespace
+
+NoiseFit fitNoiseModel(const AllanCurve& curve, const FitOptions& options) {
+    NoiseFit fit;
+    fit.fittedKind = curve.kind;
+    if (curve.kind != Deviation::OADEV && curve.kind != Deviation::ADEV && curve.kind != Deviation::TOTDEV) {
+        fit.message =
+            "the IEEE 952 model is defined for the Allan variance: fit an oadev, adev or totdev curve";
+        return fit;
+    }
+    std::vector<double> tau, avar, edf;
+    for (std::size_t i = 0; i < curve.tau.size(); ++i) {
+        const double e = i < curve.edf.size() ? curve.edf[i] : 0.0;
+        if (curve.dev[i] > 0.0 && std::isfinite(curve.dev[i]) && e >= options.minEdf) {
+            tau.push_back(curve.tau[i]);
+            avar.push_back(curve.dev[i] * curve.dev[i]);
+            edf.push_back(e);
+        }
+    }
+    const Eigen::Index p = static_cast<Eigen::Index>(tau.size());
+    if (p < 3) {
+        fit.message =
+            "the curve has " + std::to_string(p) + " usable points (with confidence intervals); need 3";
+        return fit;
+    }
+    Eigen::MatrixXd a(p, termCount);
+    Eigen::VectorXd y(p), sigma(p);
+    for (Eigen::Index i = 0; i < p; ++i) {
+        const double t = tau[static_cast<std::size_t>(i)];
+        for (int n = 0; n < termCount; ++n)
+            a(i, n) = std::pow(t, n - 2);
+        y(i) = avar[static_cast<std::size_t>(i)];
+        sigma(i) = y(i) * std::sqrt(2.0 / edf[static_cast<std::size_t>(i)]);
+    }
+    Solve s;
+    for (int iter = 0; iter < 6; ++iter) {
+        s = nnls(a, y, sigma);
+        if (!s.ok)
+            break;
+        Eigen::VectorXd cv(termCount);
+        for (int n = 0; n < termCount; ++n)
+            cv(n) = s.c[static_cast<std::size_t>(n)];
+        const Eigen::VectorXd model = a * cv;
+        for (Eigen::Index i = 0; i < p; ++i)
+            sigma(i) = std::max(model(i), 1e-6 * y(i)) * std::sqrt(2.0 / edf[static_cast<std::size_t>(i)]);
+    }
+    if (!s.ok) {
+        fit.message = "no non-negative combination of the five IEEE 952 terms fits this curve";
+        return fit;
+    }
+    fit.ok = true;
+    fit.c = s.c;
+    fit.active = s.active;
+    int activeCount = 0;
+    for (bool b : s.active)
+        activeCount += b ? 1 : 0;
+    fit.chi2PerDof = p > activeCount ? s.chi2 / static_cast<double>(p - activeCount) : 0.0;
+
+    // Sandwich covariance over all five terms (inactive ones give their detection limit), with the spectral
+    // correlation of the points.
+    const Eigen::MatrixXd rho = avarCorrelation(tau, s.c, curve.tau0);
+    Eigen::MatrixXd cov = rho;
+    for (Eigen::Index i = 0; i < p; ++i)
+        for (Eigen::Index j = 0; j < p; ++j)
+            cov(i, j) *= sigma(i) * sigma(j);
+    auto sandwich = [&](const std::vector<int>& cols) {
+        const Eigen::Index q = static_cast<Eigen::Index>(cols.size());
+        Eigen::MatrixXd aw(p, q);
+        Eigen::VectorXd scale(q);
+        for (Eigen::Index k = 0; k < q; ++k) {
+            aw.col(k) = a.col(cols[static_cast<std::size_t>(k)]).cwiseQuotient(sigma);
+            scale(k) = aw.col(k).norm();
+            aw.col(k) /= scale(k);
+        }
+        // L = (Aw^T Aw)^-1 Aw^T W^(1/2), Cov = L Cov L^T, then undo the column scaling.
+        const Eigen::MatrixXd pinv = aw.completeOrthogonalDecomposition().pseudoInverse();
+        Eigen::MatrixXd l = pinv * sigma.cwiseInverse().asDiagonal();
+        Eigen::MatrixXd cc = l * cov * l.transpose();
+        for (Eigen::Index i = 0; i < q; ++i)
+            for (Eigen::Index j = 0; j < q; ++j)
+                cc(i, j) /= scale(i) * scale(j);
+        return cc;
+    };
+    std::vector<int> activeCols;
+    for (int n = 0; n < termCount; ++n)
+        if (s.active[static_cast<std::size_t>(n)])
+            activeCols.push_back(n);
+    const Eigen::MatrixXd covActive = sandwich(activeCols);
+    for (std::size_t k = 0; k < activeCols.size(); ++k) {
+        const Eigen::Index kk = static_cast<Eigen::Index>(k);
+        fit.cSigma[static_cast<std::size_t>(activeCols[k])] = std::sqrt(std::max(0.0, covActive(kk, kk)));
+    }
+    for (int n = 0; n < termCount; ++n) {
+        if (s.active[static_cast<std::size_t>(n)])
+            continue;
+        std::vector<int> cols = activeCols;
+        cols.push_back(n);
+        std::sort(cols.begin(), cols.end());
+        if (static_cast<Eigen::Index>(cols.size()) > p)
+            continue;
+        const Eigen::MatrixXd cc = sandwich(cols);
+        const auto idx = static_cast<Eigen::Index>(std::find(cols.begin(), cols.end(), n) - cols.begin());
+        fit.cSigma[static_cast<std::size_t>(n)] = std::sqrt(std::max(0.0, cc(idx, idx)));
+    }
+    for (int n = 0; n < termCount; ++n) {
+        const auto k = static_cast<std::size_t>(n);
+        setField(fit.model, n, termValue(n, fit.c[k]));
+        setField(fit.sigma, n, termSigma(n, fit.c[k], fit.cSigma[k]));
+    }
+
+    fit.tau = curve.tau;
+    for (auto& v : fit.termDev)
+        v.resize(curve.tau.size());
+    fit.fittedDev.resize(curve.tau.size());
+    for (std::size_t i = 0; i < curve.tau.size(); ++i) {
+        const double t = curve.tau[i];
+        for (int n = 0; n < termCount; ++n)
+            fit.termDev[static_cast<std::size_t>(n)][i] =
+                std::sqrt(fit.c[static_cast<std::size_t>(n)] * std::pow(t, n - 2));
+        fit.fittedDev[i] = allanDeviation(fit.model, t);
+    }
+
+    using namespace units;
+    fit.readQ = readSlope(curve, -1.0, std::sqrt(3.0)); // sqrt(3) Q / tau at tau = sqrt(3) is Q (deg)
+    SlopeReadout nn = readSlope(curve, -0.5, 1.0);
+    if (nn.valid)
+        nn.value = degPerSqrtSToDegPerSqrtH(nn.value);
+    fit.readN = nn;
+    SlopeReadout k = readSlope(curve, 0.5, 3.0);
+    if (k.valid)
+        k.value = degPerSPerSqrtSToDegPerHPerSqrtH(k.value);
+    fit.readK = k;
+    SlopeReadout r = readSlope(curve, 1.0, std::sqrt(2.0));
+    if (r.valid)
+        r.value = degPerS2ToDegPerH2(r.value);
+    fit.readR = r;
+    // B: the flat minimum of the curve over 0.664.
+    std::size_t iMin = 0;
+    for (std::size_t i = 1; i < curve.dev.size(); ++i)
+        if (curve.dev[i] < curve.dev[iMin])
+            iMin = i;
+    if (!curve.dev.empty()) {
+        fit.readB.valid = iMin > 0 && iMin + 1 < curve.dev.size(); // a minimum at an end is no floor
+        fit.readB.value = degPerSToDegPerH(curve.dev[iMin] / biasInstabilityFloorFactor);
+        fit.readB.tau_s = curve.tau[iMin];
+    }
+    fit.message = "fitted " + std::to_string(p) + " points";
+    return fit;
+}
+
+} // namespace northseek::allan

@@ -1,0 +1,549 @@
+// Gyro log CSV reader (ARCHITECTURE.md "Gyro log CSV"). Fast path: the file is memory-mapped, rows are split
+// into one chunk per core at line boundaries and parsed with std::from_chars straight into the Sample array;
+// no iostreams, no per-row allocation. Every problem is reported as "FILE:LINE: problem" on one line.
+#include "core/recording/gyro_log.h"
+
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QJsonDocument>
+#include <QJsonObject>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <optional>
+#include <thread>
+
+namespace northseek::recording {
+
+namespace {
+
+LogError makeError(const std::string& file, long line, const std::string& problem) {
+    LogError e;
+    e.file = file;
+    e.line = line;
+    e.problem = problem;
+    e.message = line > 0 ? file + ":" + std::to_string(line) + ": " + problem : file + ": " + problem;
+    return e;
+}
+
+std::string_view trim(std::string_view s) {
+    while (!s.empty() && (s.front() == ' ' || s.front() == '\t'))
+        s.remove_prefix(1);
+    while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r'))
+        s.remove_suffix(1);
+    return s;
+}
+
+std::string shown(std::string_view s) {
+    std::string out(s.substr(0, 40));
+    if (s.size() > 40)
+        out += "...";
+    return out;
+}
+
+enum class Col { Time, Rate, Table, Temp, Phase, Position, Ignored };
+
+struct Layout {
+    std::vector<Col> cols;
+    std::vector<std::string> names;
+    bool hasHeader = true;
+};
+
+// A row's fields, parsed. Returns an empty string on success, else the problem.
+struct RowParser {
+    const Layout& layout;
+    std::string parse(std::string_view line, Sample& s) const {
+        std::size_t field = 0;
+        std::size_t pos = 0;
+        bool haveRate = false, haveTime = false;
+        while (true) {
+            const std::size_t comma = line.find(',', pos);
+            const std::string_view raw =
+                line.substr(pos, comma == std::string_view::npos ? line.size() - pos : comma - pos);
+            if (field >= layout.cols.size())
+                return std::to_string(countFields(line)) + " fields, but the header has " +
+                       std::to_string(layout.cols.size());
+            const Col c = layout.cols[field];
+            const std::string_view v = trim(raw);
+            switch (c) {
+            case Col::Time:
+            case Col::Rate:
+            case Col::Table:
+            case Col::Temp: {
+                if (v.empty()) {
+                    if (c == Col::Time || c == Col::Rate)
+                        return "empty " + layout.names[field] + " (a number is required)";
+                    break; // optional column left blank: NaN
+                }
+                double d = 0.0;
+                const char* b = v.data();
+                const char* e = v.data() + v.size();
+                if (*b == '+')
+                    ++b;
+                const auto res = std::from_chars(b, e, d);
+                if (res.ec == std::errc::result_out_of_range)
+                    return layout.names[field] + " '" + shown(v) + "' is out of range";
+                if (res.ec != std::errc() || res.ptr != e)
+                    return layout.names[field] + " '" + shown(v) + "' is not a number";
+                if (!std::isfinite(d))
+                    return layout.names[field] + " is " + shown(v) + " (not a finite number)";
+                if (c == Col::Time) {
+                    s.t_s = d;
+                    haveTime = true;
+                } else if (c == Col::Rate) {
+                    s.rate_dps = d;
+                    haveRate = true;
+                } else if (c == Col::Table) {
+                    s.table_deg = d;
+                } else {
+                    s.temp_c = d;
+                }
+                break;
+            }
+            case Col::Phase:
+                if (!v.empty()) {
+                    s.phase = parsePhase(v);
+                    if (s.phase == Phase::Unknown)
+                        return "phase '" + shown(v) + "' is not move, settle or dwell";
+                }
+                break;
+            case Col::Position:
+                if (!v.empty()) {
+                    int p = 0;
+                    const auto res = std::from_chars(v.data(), v.data() + v.size(), p);
+                    if (res.ec != std::errc() || res.ptr != v.data() + v.size() || p < -1)
+                        return "position '" + shown(v) + "' is not a whole number >= -1";
+                    s.position = p;
+                }
+                break;
+            case Col::Ignored:
+                break;
+            }
+            ++field;
+            if (comma == std::string_view::npos)
+                break;
+            pos = comma + 1;
+        }
+        if (field != layout.cols.size())
+            return std::to_string(field) + " fields, but the header has " +
+                   std::to_string(layout.cols.size());
+        (void)haveTime;
+        (void)haveRate;
+        return {};
+    }
+    static std::size_t countFields(std::string_view line) {
+        return static_cast<std::size_t>(std::count(line.begin(), line.end(), ',')) + 1;
+    }
+};
+
+struct Chunk {
+    const char* begin = nullptr;
+    const char* end = nullptr;
+    long firstLine = 0;       // 1-based line number of the chunk's first line
+    std::size_t firstRow = 0; // where its rows go in the output
+    std::size_t rows = 0;     // rows actually parsed
+    long errorLine = 0;       // 0: none
+    std::string error;
+};
+
+std::size_t countLines(const char* b, const char* e) {
+    std::size_t n = 0;
+    while (b < e) {
+        const void* nl = std::memchr(b, '\n', static_cast<std::size_t>(e - b));
+        if (!nl) {
+            ++n; // last line without newline
+            break;
+        }
+        ++n;
+        b = static_cast<const char*>(nl) + 1;
+    }
+    return n;
+}
+
+void parseChunk(Chunk& ch, const RowParser& parser, Sample* out, const std::function<void(double)>* progress,
+                const char* fileBegin, std::size_t fileSize) {
+    const char* p = ch.begin;
+    long line = ch.firstLine;
+    std::size_t row = 0;
+    std::size_t sinceProgress = 0;
+    while (p < ch.end) {
+        const char* nl = static_cast<const char*>(std::memchr(p, '\n', static_cast<std::size_t>(ch.end - p)));
+        const char* lineEnd = nl ? nl : ch.end;
+        std::string_view text(p, static_cast<std::size_t>(lineEnd - p));
+        if (!text.empty() && text.back() == '\r')
+            text.remove_suffix(1);
+        const std::string_view t = trim(text);
+        if (!t.empty() && t.front() != '#') {
+            Sample& s = out[ch.firstRow + row];
+            s = Sample{};
+            std::string problem = parser.parse(text, s);
+            if (!problem.empty()) {
+                ch.errorLine = line;
+                ch.error = std::move(problem);
+                ch.rows = row;
+                return;
+            }
+            s.seq = static_cast<std::uint64_t>(ch.firstRow + row); // provisional; renumbered after compaction
+            ++row;
+        }
+        ++line;
+        p = nl ? nl + 1 : ch.end;
+        if (progress && ++sinceProgress == 65536) {
+            sinceProgress = 0;
+            (*progress)(static_cast<double>(p - fileBegin) / static_cast<double>(fileSize));
+        }
+    }
+    ch.rows = row;
+}
+
+// session.json scalars (and those one object deep, as "object.key" and, when free, plain "key") into
+// metadata.
+void addSessionMetadata(const QString& jsonPath, std::map<std::string, std::string>& meta) {
+    QFile f(jsonPath);
+    if (!f.open(QIODevice::ReadOnly))
+        return;
+    const QJsonDocument doc = QJsonDocument::fromJson(f.readAll());
+    if (!doc.isObject())
+        return;
+    auto scalar = [](const QJsonValue& v) -> std::optional<std::string> {
+        if (v.isDouble())
+            return QString::number(v.toDouble(), 'g', 17).toStdString();
+        if (v.isString())
+            return v.toString().toStdString();
+        if (v.isBool())
+            return std::string(v.toBool() ? "true" : "false");
+        return std::nullopt;
+    };
+    const QJsonObject root = doc.object();
+    for (auto it = root.begin(); it != root.end(); ++it) {
+        if (auto s = scalar(it.value())) {
+            meta[it.key().toStdString()] = *s;
+        } else if (it.value().isObject()) {
+            const QJsonObject inner = it.value().toObject();
+            for (auto jt = inner.begin(); jt != inner.end(); ++jt)
+                if (auto si = scalar(jt.value())) {
+                    meta[it.key().toStdString() + "." + jt.key().toStdString()] = *si;
+                    meta.emplace(jt.key().toStdString(), *si);
+                }
+        }
+    }
+}
+
+} // namespace
+
+std::variant<GyroLog, LogError> readGyroLog(const std::string& pathIn, const ReadOptions& options) {
+    std::string path = pathIn;
+    GyroLog log;
+    const QString qpath = QString::fromStdString(pathIn);
+    const QFileInfo info(qpath);
+    if (!info.exists())
+        return makeError(pathIn, 0, "no such file or session folder");
+    if (info.isDir()) {
+        const QDir dir(qpath);
+        path = dir.filePath(QStringLiteral("samples.csv")).toStdString();
+        if (!QFileInfo::exists(QString::fromStdString(path)))
+            return makeError(pathIn, 0, "is a folder without samples.csv (not a session folder)");
+        addSessionMetadata(dir.filePath(QStringLiteral("session.json")), log.metadata);
+    }
+    log.path = path;
+
+    QFile file(QString::fromStdString(path));
+    if (!file.open(QIODevice::ReadOnly))
+        return makeError(path, 0, "cannot open: " + file.errorString().toStdString());
+    const qint64 size = file.size();
+    QByteArray fallback;
+    const char* data = nullptr;
+    if (size > 0) {
+        uchar* mapped = file.map(0, size);
+        if (mapped) {
+            data = reinterpret_cast<const char*>(mapped);
+        } else {
+            fallback = file.readAll();
+            data = fallback.constData();
+        }
+    }
+    const std::size_t n = static_cast<std::size_t>(std::max<qint64>(0, size));
+    const char* end = data + n;
+
+    // --- metadata and header ---
+    const char* p = data;
+    long line = 1;
+    Layout layout;
+    std::string_view headerText;
+    long headerLine = 0;
+    while (p && p < end) {
+        const char* nl = static_cast<const char*>(std::memchr(p, '\n', static_cast<std::size_t>(end - p)));
+        const char* le = nl ? nl : end;
+        const std::string_view t = trim(std::string_view(p, static_cast<std::size_t>(le - p)));
+        if (!t.empty() && t.front() == '#') {
+            std::string_view body = trim(t.substr(1));
+            const std::size_t colon = body.find(':');
+            if (colon != std::string_view::npos) {
+                const std::string_view key = trim(body.substr(0, colon));
+                if (!key.empty() && key.find(' ') == std::string_view::npos)
+                    log.metadata[std::string(key)] = std::string(trim(body.substr(colon + 1)));
+            }
+        } else if (!t.empty()) {
+            headerText = t;
+            headerLine = line;
+            break;
+        }
+        ++line;
+        p = nl ? nl + 1 : end;
+    }
+    if (headerLine == 0)
+        return makeError(path, std::max(1L, line - (p == end && line > 1 ? 1 : 0)),
+                         n == 0 ? "empty file (no header, no samples)" : "no header row and no samples");
+
+    // Header or a lone unnamed column of numbers?
+    const std::size_t headerFields = RowParser::countFields(headerText);
+    const char* dataStart = nullptr;
+    {
+        const char* nl = static_cast<const char*>(std::memchr(p, '\n', static_cast<std::size_t>(end - p)));
+        dataStart = nl ? nl + 1 : end;
+    }
+    double probe = 0.0;
+    const auto probeRes = std::from_chars(headerText.data(), headerText.data() + headerText.size(), probe);
+    const bool numericFirst =
+        probeRes.ec == std::errc() && probeRes.ptr == headerText.data() + headerText.size();
+    const bool loneColumn = headerFields == 1;
+    if (loneColumn &&
+        (numericFirst || headerText.front() == '-' || headerText.front() == '+' ||
+         headerText.front() == '.' || std::isdigit(static_cast<unsigned char>(headerText.front())))) {
+        // No header at all: the first line is already a sample.
+        layout.cols = {Col::Rate};
+        layout.names = {"rate"};
+        layout.hasHeader = false;
+        dataStart = p;
+        line = headerLine;
+    } else if (loneColumn) {
+        // One named column: it is the rate, whatever its name (a static recording).
+        layout.cols = {Col::Rate};
+        layout.names = {std::string(headerText)};
+        line = headerLine + 1;
+    } else {
+        if (numericFirst || std::isdigit(static_cast<unsigned char>(headerText.front())))
+            return makeError(
+                path, headerLine,
+                "expected a header row (t_s,rate_dps[,table_deg,temp_c,phase,position]) before the "
+                "numbers");
+        std::size_t pos = 0;
+        bool haveRateColumn = false;
+        while (true) {
+            const std::size_t comma = headerText.find(',', pos);
+            const std::string_view name = trim(headerText.substr(
+                pos, comma == std::string_view::npos ? headerText.size() - pos : comma - pos));
+            const std::string sname(name);
+            if (std::find(layout.names.begin(), layout.names.end(), sname) != layout.names.end())
+                return makeError(path, headerLine, "column '" + sname + "' appears twice");
+            Col c = Col::Ignored;
+            if (sname == options.rateColumn) {
+                c = Col::Rate;
+                haveRateColumn = true;
+            } else if (sname == "t_s") {
+                c = Col::Time;
+                log.hasTime = true;
+            } else if (sname == "table_deg") {
+                c = Col::Table;
+                log.hasTable = true;
+            } else if (sname == "temp_c") {
+                c = Col::Temp;
+                log.hasTemp = true;
+            } else if (sname == "phase") {
+                c = Col::Phase;
+                log.hasPhase = true;
+            } else if (sname == "position") {
+                c = Col::Position;
+                log.hasPosition = true;
+            }
+            layout.cols.push_back(c);
+            layout.names.push_back(sname);
+            if (comma == std::string_view::npos)
+                break;
+            pos = comma + 1;
+        }
+        if (!haveRateColumn) {
+            std::string list;
+            for (const auto& nm : layout.names)
+                list += (list.empty() ? "" : ", ") + nm;
+            return makeError(path, headerLine,
+                             "unknown column '" + options.rateColumn + "' (columns: " + list + ")");
+        }
+        line = headerLine + 1;
+    }
+
+    // --- rows, in parallel chunks ---
+    const std::size_t dataBytes = static_cast<std::size_t>(end - dataStart);
+    unsigned threads = std::max(1u, std::min(8u, std::thread::hardware_concurrency()));
+    if (dataBytes < (1u << 20))
+        threads = 1;
+    std::vector<Chunk> chunks(threads);
+    {
+        const char* b = dataStart;
+        for (unsigned i = 0; i < threads; ++i) {
+            const char* e = i + 1 == threads ? end : dataStart + dataBytes * (i + 1) / threads;
+            if (e < b)
+                e = b;
+            if (i + 1 < threads && e < end) {
+                const char* nl =
+                    static_cast<const char*>(std::memchr(e, '\n', static_cast<std::size_t>(end - e)));
+                e = nl ? nl + 1 : end;
+            }
+            chunks[i].begin = b;
+            chunks[i].end = e;
+            b = e;
+        }
+    }
+    // Line counts per chunk (memchr: a few ms for 2.5 M rows) give line numbers and where each chunk's rows
+    // go.
+    std::vector<std::size_t> lines(threads);
+    {
+        std::vector<std::thread> pool;
+        for (unsigned i = 1; i < threads; ++i)
+            pool.emplace_back([&, i] { lines[i] = countLines(chunks[i].begin, chunks[i].end); });
+        lines[0] = countLines(chunks[0].begin, chunks[0].end);
+        for (auto& t : pool)
+            t.join();
+    }
+    std::size_t totalLines = 0;
+    for (unsigned i = 0; i < threads; ++i) {
+        chunks[i].firstLine = line + static_cast<long>(totalLines);
+        chunks[i].firstRow = totalLines;
+        totalLines += lines[i];
+    }
+    log.samples.resize(totalLines);
+    const RowParser parser{layout};
+    {
+        const std::function<void(double)>* prog = options.progress ? &options.progress : nullptr;
+        std::vector<std::thread> pool;
+        for (unsigned i = 1; i < threads; ++i)
+            pool.emplace_back(
+                [&, i] { parseChunk(chunks[i], parser, log.samples.data(), nullptr, data, n); });
+        parseChunk(chunks[0], parser, log.samples.data(), prog, data, n);
+        for (auto& t : pool)
+            t.join();
+    }
+    for (const auto& ch : chunks)
+        if (ch.errorLine > 0)
+            return makeError(path, ch.errorLine, ch.error);
+    // Compact away comment and blank lines inside the data (rare: usually nothing moves).
+    std::size_t rows = 0;
+    for (const auto& ch : chunks) {
+        if (ch.firstRow != rows)
+            std::memmove(static_cast<void*>(log.samples.data() + rows),
+                         static_cast<const void*>(log.samples.data() + ch.firstRow),
+                         ch.rows * sizeof(Sample));
+        rows += ch.rows;
+    }
+    log.samples.resize(rows);
+    if (options.progress)
+        options.progress(1.0);
+
+    long lastLine = line + static_cast<long>(totalLines) - 1;
+    if (rows < 3)
+        return makeError(path, std::max(lastLine, headerLine),
+                         rows == 0 ? "no samples (need at least 3)"
+                                   : "only " + std::to_string(rows) + " sample" + (rows == 1 ? "" : "s") +
+                                         " (need at least 3)");
+
+    // --- time base ---
+    // Map row index -> file line for messages about rows found after parsing (time checks).
+    auto lineOfRow = [&](std::size_t r) -> long {
+        // Without comment lines inside the data, row r is on line `line + r`; otherwise scan the chunk.
+        std::size_t before = 0;
+        for (std::size_t i = 0; i < chunks.size(); ++i) {
+            if (r < before + chunks[i].rows) {
+                const std::size_t k = r - before;
+                if (chunks[i].rows == lines[i])
+                    return chunks[i].firstLine + static_cast<long>(k);
+                // Slow path: count data rows line by line.
+                const char* q = chunks[i].begin;
+                long ln = chunks[i].firstLine;
+                std::size_t seen = 0;
+                while (q < chunks[i].end) {
+                    const char* nl = static_cast<const char*>(
+                        std::memchr(q, '\n', static_cast<std::size_t>(chunks[i].end - q)));
+                    const char* le = nl ? nl : chunks[i].end;
+                    const std::string_view t = trim(std::string_view(q, static_cast<std::size_t>(le - q)));
+                    if (!t.empty() && t.front() != '#') {
+                        if (seen == k)
+                            return ln;
+                        ++seen;
+                    }
+                    ++ln;
+                    q = nl ? nl + 1 : chunks[i].end;
+                }
+            }
+            before += chunks[i].rows;
+        }
+        return lastLine;
+    };
+
+    for (std::size_t i = 0; i < rows; ++i)
+        log.samples[i].seq = i;
+    if (log.hasTime) {
+        const auto& s = log.samples;
+        for (std::size_t i = 1; i < rows; ++i)
+            if (!(s[i].t_s > s[i - 1].t_s)) {
+                char buf[160];
+                std::snprintf(buf, sizeof buf, "time does not increase (t_s %.9g after %.9g)", s[i].t_s,
+                              s[i - 1].t_s);
+                return makeError(path, lineOfRow(i), buf);
+            }
+        const double tau0 = (s.back().t_s - s.front().t_s) / static_cast<double>(rows - 1);
+        if (!options.allowNonUniform) {
+            // A dropped sample (2 tau0) or a stall must not pass; timestamp jitter of a few per cent may.
+            for (std::size_t i = 1; i < rows; ++i) {
+                const double dt = s[i].t_s - s[i - 1].t_s;
+                if (std::fabs(dt - tau0) > 0.25 * tau0) {
+                    char buf[200];
+                    std::snprintf(
+                        buf, sizeof buf,
+                        "sampling is not uniform: interval %.6g s where the mean interval is %.6g s "
+                        "(a gap or a stall)",
+                        dt, tau0);
+                    return makeError(path, lineOfRow(i), buf);
+                }
+            }
+        }
+        if (options.rateHz > 0.0 && std::fabs(tau0 * options.rateHz - 1.0) > 0.01) {
+            char buf[160];
+            std::snprintf(buf, sizeof buf, "--rate-hz %.6g disagrees with the t_s column (%.6g Hz)",
+                          options.rateHz, 1.0 / tau0);
+            return makeError(path, headerLine, buf);
+        }
+        log.tau0_s = tau0;
+    } else {
+        if (!(options.rateHz > 0.0) || !std::isfinite(options.rateHz))
+            return makeError(path, headerLine, "no t_s column, so the sample rate must be given (--rate-hz)");
+        log.tau0_s = 1.0 / options.rateHz;
+        for (std::size_t i = 0; i < rows; ++i)
+            log.samples[i].t_s = static_cast<double>(i) * log.tau0_s;
+    }
+    return log;
+}
+
+double metadataNumber(const GyroLog& log, const std::string& key) {
+    const auto it = log.metadata.find(key);
+    if (it == log.metadata.end())
+        return std::numeric_limits<double>::quiet_NaN();
+    const std::string_view v = trim(it->second);
+    double d = 0.0;
+    const auto res = std::from_chars(v.data(), v.data() + v.size(), d);
+    if (res.ec != std::errc() || res.ptr != v.data() + v.size())
+        return std::numeric_limits<double>::quiet_NaN();
+    return d;
+}
+
+std::vector<double> rates(const GyroLog& log) {
+    std::vector<double> r(log.samples.size());
+    for (std::size_t i = 0; i < r.size(); ++i)
+        r[i] = log.samples[i].rate_dps;
+    return r;
+}
+
+} // namespace northseek::recording
