@@ -1,5 +1,11 @@
 #include "core/io/devices.h"
 
+#include "core/io/drivers/grbl_turntable.h"
+#include "core/io/drivers/line_gyro.h"
+#include "core/io/drivers/threaded_devices.h"
+#include "core/io/drivers/vectornav_gyro.h"
+#include "core/io/drivers/zaber_turntable.h"
+
 #include <QSerialPortInfo>
 
 namespace northseek::io {
@@ -32,23 +38,30 @@ bool checkArgs(const QString& kind, const QString& protocol, const QStringList& 
 
 std::unique_ptr<Turntable> makeTurntable(const QString& protocol, const QString& portPath,
                                          const TurntableSettings& settings, QString* error) {
-    Q_UNUSED(settings);
     if (!checkArgs(QStringLiteral("turntable"), protocol, turntableProtocols(), portPath, error))
         return nullptr;
-    // Drivers land in the next commits (issue #6); until then the factory says so instead of crashing.
-    if (error)
-        *error = QStringLiteral("turntable driver \"%1\" not in this build yet").arg(protocol);
-    return nullptr;
+    std::unique_ptr<TurntableDriver> driver;
+    if (protocol == QLatin1String("zaber"))
+        driver = std::make_unique<ZaberTurntable>(portPath, settings);
+    else
+        driver = std::make_unique<GrblTurntable>(portPath, settings);
+    return std::make_unique<ThreadedTurntable>(std::move(driver));
 }
 
 std::unique_ptr<GyroSource> makeGyroSource(const QString& protocol, const QString& portPath,
                                            const GyroSettings& settings, QString* error) {
-    Q_UNUSED(settings);
     if (!checkArgs(QStringLiteral("gyro"), protocol, gyroProtocols(), portPath, error))
         return nullptr;
-    if (error)
-        *error = QStringLiteral("gyro driver \"%1\" not in this build yet").arg(protocol);
-    return nullptr;
+    std::unique_ptr<GyroDriver> driver;
+    if (protocol == QLatin1String("vectornav"))
+        driver = std::make_unique<VectorNavGyro>(portPath, settings);
+    else if (protocol == QLatin1String("gyr"))
+        driver = std::make_unique<LineGyro>(portPath, settings, LineGyro::Format::Gyr);
+    else if (protocol == QLatin1String("csv"))
+        driver = std::make_unique<LineGyro>(portPath, settings, LineGyro::Format::Csv);
+    else
+        driver = std::make_unique<LineGyro>(portPath, settings, LineGyro::Format::Murata);
+    return std::make_unique<ThreadedGyroSource>(std::move(driver));
 }
 
 QVector<PortInfo> availablePorts() {

@@ -1,0 +1,43 @@
+#pragma once
+// GRBL 1.1 controller driving a stepper turntable on axis X (degrees): `ok`/`error:N`/`ALARM:N` mapped to
+// messages, `?` status polling at <= 5 Hz, G0 moves, jogging for continuous rotation, feed hold + soft reset
+// to stop a move without losing position.
+#include "core/io/codecs/grbl.h"
+#include "core/io/drivers/turntable_driver.h"
+
+namespace northseek::io {
+
+class GrblTurntable final : public TurntableDriver {
+    Q_OBJECT
+public:
+    GrblTurntable(const QString& path, const TurntableSettings& settings, QObject* parent = nullptr);
+
+    void moveAbsolute(double deg) override;
+    void moveRelative(double deg) override;
+    void rotateAt(double dps) override;
+    void stop() override;
+    void home() override;
+
+protected:
+    void identify(bool reconnect) override;
+    void handleLine(std::string_view line) override;
+    void poll() override;
+    void sendStop() override;
+    double pollHz() const override;
+
+private:
+    void line(const std::string& text, std::function<void(const codecs::GrblLine&)> onLine,
+              CommandQueue::OnFail onFail, double timeout_s = 0.0, bool optional = false);
+    void handleStatus(const codecs::GrblStatus& st);
+    void startMove(const std::string& gcode, double target, double distance, const QString& what);
+    void writeRealtime(char c);
+
+    DeviceIdentity pending_;
+    QString grblState_;
+    bool awaitingFirstStatus_ = false;
+    bool statusOutstanding_ = false;
+    QElapsedTimer sinceStatusQuery_;
+    bool resetAfterHold_ = false;
+};
+
+} // namespace northseek::io
