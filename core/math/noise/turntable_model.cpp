@@ -136,17 +136,29 @@ bool TurntableModel::beginPositionMove(double targetMotorDeg, double velocityLim
     return true;
 }
 
-bool TurntableModel::moveAbsolute(double deg) {
-    if (!std::isfinite(deg) || (p_.require_home && !homed_) || deg < p_.min_position_deg ||
-        deg > p_.max_position_deg)
+bool TurntableModel::moveAbsolute(double deg, double velocityLimitDps) {
+    if (!std::isfinite(deg) || !std::isfinite(velocityLimitDps) || (p_.require_home && !homed_) ||
+        deg < p_.min_position_deg || deg > p_.max_position_deg)
         return false;
-    return beginPositionMove(deg, p_.max_velocity_dps);
+    const double v =
+        velocityLimitDps > 0.0 ? std::min(velocityLimitDps, p_.max_velocity_dps) : p_.max_velocity_dps;
+    return beginPositionMove(deg, v);
 }
 
-bool TurntableModel::moveRelative(double deg) {
+bool TurntableModel::moveRelative(double deg, double velocityLimitDps) {
     if (!std::isfinite(deg))
         return false;
-    return moveAbsolute(motor_ + deg);
+    return moveAbsolute(motor_ + deg, velocityLimitDps);
+}
+
+void TurntableModel::setLimits(double maxVelocityDps, double maxAccelDps2) {
+    if (std::isfinite(maxVelocityDps) && maxVelocityDps > 0.0) {
+        p_.max_velocity_dps = maxVelocityDps;
+        v_limit_ = std::min(v_limit_, maxVelocityDps);
+        v_target_ = std::clamp(v_target_, -maxVelocityDps, maxVelocityDps);
+    }
+    if (std::isfinite(maxAccelDps2) && maxAccelDps2 > 0.0)
+        p_.max_accel_dps2 = maxAccelDps2;
 }
 
 bool TurntableModel::moveVelocity(double dps) {

@@ -56,13 +56,15 @@ public:
     const TurntableParams& params() const { return p_; }
 
     // Commands return false when refused (outside soft limits, not homed when required, non-finite argument).
-    bool moveAbsolute(double deg);
-    bool moveRelative(double deg);
-    bool moveVelocity(double dps); // clamped to max_velocity_dps; 0 stops
-    void stop();                   // decelerate at max_accel; clears a stall
-    void emergencyStop();          // velocity to 0 at once
-    void home();                   // drive negative to the home sensor (physical 0 mod 360), then encoder = 0
-    void stall();                  // motor stops dead and the move never completes (until stop/home)
+    // velocityLimitDps > 0 caps this move's speed below max_velocity_dps (GRBL feed rates, homing).
+    bool moveAbsolute(double deg, double velocityLimitDps = 0.0);
+    bool moveRelative(double deg, double velocityLimitDps = 0.0);
+    void setLimits(double maxVelocityDps, double maxAccelDps2); // takes effect from the next step
+    bool moveVelocity(double dps);                              // clamped to max_velocity_dps; 0 stops
+    void stop();                                                // decelerate at max_accel; clears a stall
+    void emergencyStop();                                       // velocity to 0 at once
+    void home();  // drive negative to the home sensor (physical 0 mod 360), then encoder = 0
+    void stall(); // motor stops dead and the move never completes (until stop/home)
 
     static constexpr double stepS = 1e-3;
 

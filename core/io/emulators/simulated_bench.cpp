@@ -1,0 +1,530 @@
+#include "core/io/emulators/simulated_bench.h"
+#include "core/io/emulators/gyro_emulators.h"
+#include "core/math/noise/gyro_model.h"
+
+#include <QDir>
+#include <QFile>
+#include <QMetaObject>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <mutex>
+#include <thread>
+
+#include <cerrno>
+#include <cstring>
+#include <fcntl.h>
+#include <poll.h>
+#include <pty.h>
+#include <termios.h>
+#include <unistd.h>
+
+namespace northseek::emulators {
+
+namespace {
+
+constexpr int highWater = 64 * 1024;   // bytes queued for a port before the clock waits for the reader
+constexpr double stalledReaderS = 0.5; // wall seconds a reader may stall before its backlog is discarded
+
+struct Pty {
+    int master = -1;
+    int slave = -1; // held open so a host can come and go without the pty disappearing
+    QString path;
+    QByteArray out;
+    bool isOpen() const { return master >= 0; }
+
+    bool open(QString* error) {
+        char name[256] = {};
+        if (::openpty(&master, &slave, name, nullptr, nullptr) != 0) {
+            if (error)
+                *error = QStringLiteral("cannot open a pseudo-terminal: %1")
+                             .arg(QString::fromLocal8Bit(std::strerror(errno)));
+            master = slave = -1;
+            return false;
+        }
+        termios tio{};
+        if (::tcgetattr(slave, &tio) == 0) {
+            ::cfmakeraw(&tio); // no echo, no line discipline: bytes as the device sends them
+            ::tcsetattr(slave, TCSANOW, &tio);
+        }
+        ::fcntl(master, F_SETFL, ::fcntl(master, F_GETFL) | O_NONBLOCK);
+        ::fcntl(master, F_SETFD, FD_CLOEXEC);
+        ::fcntl(slave, F_SETFD, FD_CLOEXEC);
+        path = QString::fromLocal8Bit(name);
+        out.clear();
+        return true;
+    }
+    void close() {
+        if (master >= 0)
+            ::close(master);
+        if (slave >= 0)
+            ::close(slave);
+        master = slave = -1;
+        out.clear();
+    }
+    QByteArray readAll() {
+        QByteArray in;
+        char buf[4096];
+        for (;;) {
+            const ssize_t n = ::read(master, buf, sizeof buf);
+            if (n > 0)
+                in.append(buf, static_cast<int>(n));
+            else
+                break;
+        }
+        return in;
+    }
+    void flush() {
+        while (!out.isEmpty() && master >= 0) {
+            const ssize_t n = ::write(master, out.constData(), static_cast<size_t>(out.size()));
+            if (n <= 0)
+                break;
+            out.remove(0, static_cast<int>(n));
+        }
+    }
+    void discardBacklog() {
+        out.clear();
+        if (slave >= 0)
+            ::tcflush(slave, TCIFLUSH); // what the host has not read yet: gone, like an overrun UART
+    }
+};
+
+bool pointLink(const QString& dir, const QString& name, const QString& target, QString* error) {
+    if (dir.isEmpty())
+        return true;
+    if (!QDir().mkpath(dir)) {
+        if (error)
+            *error = QStringLiteral("cannot create link directory %1").arg(dir);
+        return false;
+    }
+    // Atomic re-point: a new link under a temporary name, renamed over the old one.
+    const QByteArray link = QFile::encodeName(dir + QLatin1Char('/') + name);
+    const QByteArray tmp = link + ".tmp";
+    ::unlink(tmp.constData());
+    if (::symlink(QFile::encodeName(target).constData(), tmp.constData()) != 0 ||
+        ::rename(tmp.constData(), link.constData()) != 0) {
+        if (error)
+            *error =
+                QStringLiteral("cannot link %1 -> %2: %3")
+                    .arg(QString::fromLocal8Bit(link), target, QString::fromLocal8Bit(std::strerror(errno)));
+        return false;
+    }
+    return true;
+}
+
+} // namespace
+
+struct SimulatedBench::Impl {
+    SimulatedBench* q = nullptr;
+    Options o;
+    FaultPlan faults;
+    std::unique_ptr<noise::TurntableModel> table;
+    std::unique_ptr<noise::GyroModel> gyro;
+    std::unique_ptr<TurntableEmulator> tableEmu;
+    std::unique_ptr<GyroEmulator> gyroEmu;
+    noise::Random faultRng{1}, axisRng{2};
+    Pty tablePty, gyroPty;
+    mutable std::mutex mutex; // guards the paths
+    std::thread thread;
+    std::atomic<bool> running{false};
+    std::atomic<double> simTime{0.0};
+
+    double t = 0.0;          // simulated time
+    double rateEpochT = 0.0; // sample k is at rateEpochT + k / rate
+    std::int64_t rateK = 0;
+    double currentRate = 0.0;
+    double lastSampleT = 0.0;
+    bool gyroDown = false, tableDown = false, gyroDone = false, tableDone = false, stallDone = false;
+    int nextRateChange = 0;
+
+    void logLine(const char* role, const QString& line) const {
+        if (o.verbose)
+            std::fprintf(stderr, "[sim %.3f s] %s <- %s\n", t, role, line.toLocal8Bit().constData());
+    }
+    void logEvent(const QString& what) const {
+        if (o.verbose)
+            std::fprintf(stderr, "[sim %.3f s] %s\n", t, what.toLocal8Bit().constData());
+    }
+
+    double nextSampleTime() const {
+        const double r = gyroEmu->outputRateHz();
+        if (!(r > 0.0))
+            return INFINITY;
+        return rateEpochT + static_cast<double>(rateK) / r;
+    }
+
+    void rateMaybeChanged() {
+        const double r = gyroEmu->outputRateHz();
+        if (r != currentRate) {
+            // Re-anchor the sample grid at the last sample so the new rate starts one interval after it.
+            rateEpochT = lastSampleT;
+            rateK = 1;
+            if (currentRate == 0.0 && t > lastSampleT)
+                rateEpochT = t, rateK = 0;
+            currentRate = r;
+        }
+    }
+
+    double nextFaultTime() const {
+        double n = INFINITY;
+        auto consider = [&](double v) {
+            if (v >= 0.0 && v < n)
+                n = v;
+        };
+        if (!gyroDone && faults.gyroHangup.at_s >= 0.0)
+            consider(gyroDown ? faults.gyroHangup.at_s + faults.gyroHangup.for_s : faults.gyroHangup.at_s);
+        if (!tableDone && faults.turntableHangup.at_s >= 0.0)
+            consider(tableDown ? faults.turntableHangup.at_s + faults.turntableHangup.for_s
+                               : faults.turntableHangup.at_s);
+        if (!stallDone)
+            consider(faults.turntableStallAt_s);
+        if (nextRateChange < faults.gyroRateChanges.size())
+            consider(faults.gyroRateChanges[nextRateChange].at_s);
+        return n;
+    }
+
+    void hangup(Pty& pty, bool& down, bool& done, const FaultPlan::Hangup& h, const char* role) {
+        if (!down && t >= h.at_s) {
+            pty.close();
+            down = true;
+            logEvent(QStringLiteral("%1 port hung up").arg(QLatin1String(role)));
+            QMetaObject::invokeMethod(q, "portClosed", Qt::QueuedConnection,
+                                      Q_ARG(QString, QLatin1String(role)));
+        }
+        if (down && t >= h.at_s + h.for_s) {
+            QString err;
+            if (!pty.open(&err)) {
+                logEvent(err);
+                done = true;
+                return;
+            }
+            pointLink(o.linkDir, QLatin1String(role), pty.path, &err);
+            down = false;
+            done = true;
+            if (&pty == &tablePty)
+                pty.out += tableEmu->powerUp();
+            logEvent(QStringLiteral("%1 port re-created at %2").arg(QLatin1String(role), pty.path));
+            QMetaObject::invokeMethod(q, "portRecreated", Qt::QueuedConnection,
+                                      Q_ARG(QString, QLatin1String(role)), Q_ARG(QString, pty.path));
+        }
+    }
+
+    void applyFaults() {
+        if (faults.gyroHangup.at_s >= 0.0 && !gyroDone) {
+            std::lock_guard<std::mutex> lock(mutex);
+            hangup(gyroPty, gyroDown, gyroDone, faults.gyroHangup, "gyro");
+        }
+        if (faults.turntableHangup.at_s >= 0.0 && !tableDone) {
+            std::lock_guard<std::mutex> lock(mutex);
+            hangup(tablePty, tableDown, tableDone, faults.turntableHangup, "turntable");
+        }
+        if (!stallDone && faults.turntableStallAt_s >= 0.0 && t >= faults.turntableStallAt_s) {
+            table->stall();
+            stallDone = true;
+            logEvent(QStringLiteral("turntable stalled"));
+        }
+        while (nextRateChange < faults.gyroRateChanges.size() &&
+               t >= faults.gyroRateChanges[nextRateChange].at_s) {
+            gyroEmu->setOutputRateHz(faults.gyroRateChanges[nextRateChange].hz);
+            logEvent(
+                QStringLiteral("gyro output rate now %1 Hz").arg(faults.gyroRateChanges[nextRateChange].hz));
+            ++nextRateChange;
+            rateMaybeChanged();
+        }
+    }
+
+    QByteArray applyLineFaults(QByteArray line, bool* dropped) {
+        *dropped = false;
+        if (faults.gyroDropFraction > 0.0 && faultRng.uniform() < faults.gyroDropFraction) {
+            *dropped = true;
+            return {};
+        }
+        if (faults.gyroCorruptFraction > 0.0 && faultRng.uniform() < faults.gyroCorruptFraction &&
+            line.size() > 2) {
+            // Flip one bit of one byte before the line end, never turning it into a line end.
+            const int i = static_cast<int>(faultRng.uniform() * (line.size() - 2));
+            char c = static_cast<char>(line[i] ^ (1 << static_cast<int>(faultRng.uniform() * 7)));
+            if (c == '\n' || c == '\r')
+                c = '#';
+            line[i] = c;
+        }
+        if (faults.gyroGarbageFraction > 0.0 && faultRng.uniform() < faults.gyroGarbageFraction) {
+            QByteArray junk;
+            const int n = 1 + static_cast<int>(faultRng.uniform() * 24);
+            for (int i = 0; i < n; ++i)
+                junk += static_cast<char>(faultRng.next() & 0xFF);
+            line.prepend(junk);
+        }
+        return line;
+    }
+
+    void emitSample() {
+        const double tableDeg = table->true_position_deg();
+        const double tableRate = table->velocity_dps();
+        const double rate = gyro->rateAt(t, tableDeg, tableRate);
+        const noise::GyroTruth& truth = gyro->lastTruth();
+        GyroSampleContext c;
+        c.t_s = t;
+        c.rate_x_dps = rate;
+        c.temperature_c = truth.temperature_c;
+        c.azimuth_deg = o.heading_deg + tableDeg;
+        c.table_rate_dps = tableRate;
+        c.latitude_deg = o.latitude_deg;
+        const double dt = t > lastSampleT ? t - lastSampleT : 1.0 / gyroEmu->outputRateHz();
+        const double sigma = o.sensor.noise.arw_deg_per_sqrt_h / 60.0 / std::sqrt(dt);
+        c.noise_y_dps = sigma * axisRng.gaussian();
+        c.noise_z_dps = sigma * axisRng.gaussian();
+        lastSampleT = t;
+        bool dropped = false;
+        const QByteArray line = applyLineFaults(gyroEmu->sampleLine(c), &dropped);
+        const bool sent = !dropped && gyroPty.isOpen();
+        if (sent)
+            gyroPty.out += line;
+        if (o.onSample) {
+            BenchSample s;
+            s.t_s = t;
+            s.rate_dps = rate;
+            s.temperature_c = truth.temperature_c;
+            s.table_true_deg = tableDeg;
+            s.table_rate_dps = tableRate;
+            s.table_encoder_deg = table->position_deg();
+            s.earth_dps = truth.earth_dps;
+            s.bias_dps = truth.bias_dps;
+            s.sent = sent;
+            o.onSample(s);
+        }
+    }
+
+    // Runs the simulation up to `target`; false when it had to stop early because the gyro's reader lags.
+    bool advanceTo(double target) {
+        for (;;) {
+            const double ns = nextSampleTime();
+            const double nf = nextFaultTime();
+            const double tn = std::min({ns, nf, target});
+            if (tn > t) {
+                table->advance(tn - t);
+                t = tn;
+            }
+            applyFaults();
+            if (tableEmu && tablePty.isOpen())
+                tablePty.out += tableEmu->poll();
+            else if (tableEmu)
+                tableEmu->poll();
+            if (ns <= t) {
+                emitSample();
+                ++rateK;
+            }
+            if (t >= target && nextSampleTime() > t)
+                return true;
+            if (gyroPty.out.size() > highWater)
+                return false;
+        }
+    }
+
+    void run() {
+        using clock = std::chrono::steady_clock;
+        auto anchorWall = clock::now();
+        double anchorSim = 0.0;
+        clock::time_point blockedSince{};
+        bool blocked = false;
+        while (running.load()) {
+            // Host bytes are handled at the current simulated time.
+            if (tablePty.isOpen()) {
+                const QByteArray in = tablePty.readAll();
+                if (!in.isEmpty()) {
+                    tablePty.out += tableEmu->receive(in);
+                    if (tablePty.out.size() > 4 * highWater)
+                        tablePty.out.clear();
+                }
+            }
+            if (gyroPty.isOpen()) {
+                const QByteArray in = gyroPty.readAll();
+                if (!in.isEmpty()) {
+                    gyroPty.out += gyroEmu->receive(in);
+                    rateMaybeChanged();
+                }
+            }
+            const auto now = clock::now();
+            double target = anchorSim + o.accel * std::chrono::duration<double>(now - anchorWall).count();
+            if (o.durationS > 0.0)
+                target = std::min(target, o.durationS);
+            bool caughtUp = true;
+            if (gyroPty.out.size() > highWater) {
+                caughtUp = false;
+            } else {
+                caughtUp = advanceTo(target);
+            }
+            if (!caughtUp) {
+                // The clock waits for a slow reader (an accelerated run stays the same run); a reader that is
+                // gone for good gets its backlog discarded so the bench keeps running.
+                if (!blocked) {
+                    blocked = true;
+                    blockedSince = now;
+                } else if (std::chrono::duration<double>(now - blockedSince).count() > stalledReaderS) {
+                    gyroPty.discardBacklog();
+                    blocked = false;
+                }
+                anchorWall = now;
+                anchorSim = t;
+            } else {
+                blocked = false;
+            }
+            tablePty.flush();
+            gyroPty.flush();
+            simTime.store(t);
+            if (o.durationS > 0.0 && t >= o.durationS) {
+                tablePty.flush();
+                gyroPty.flush();
+                running.store(false);
+                QMetaObject::invokeMethod(q, "finished", Qt::QueuedConnection);
+                break;
+            }
+            // Sleep until the next sample is due in wall time (at most 5 ms), or a host writes.
+            double waitS = 0.005;
+            const double ns = nextSampleTime();
+            if (std::isfinite(ns))
+                waitS = std::clamp((ns - t) / o.accel, 0.0, 0.005);
+            if (!caughtUp)
+                waitS = 0.001;
+            pollfd fds[2];
+            int n = 0;
+            for (Pty* p : {&tablePty, &gyroPty})
+                if (p->isOpen()) {
+                    fds[n].fd = p->master;
+                    fds[n].events = static_cast<short>(POLLIN | (p->out.isEmpty() ? 0 : POLLOUT));
+                    fds[n].revents = 0;
+                    ++n;
+                }
+            ::poll(fds, static_cast<nfds_t>(n), static_cast<int>(std::ceil(waitS * 1000.0)));
+        }
+    }
+};
+
+SimulatedBench::SimulatedBench(Options options, QObject* parent)
+    : QObject(parent), options_(std::move(options)) {}
+
+SimulatedBench::~SimulatedBench() {
+    stop();
+}
+
+bool SimulatedBench::start(QString* error) {
+    auto fail = [&](const QString& why) {
+        if (error)
+            *error = why;
+        return false;
+    };
+    if (d_)
+        return fail(QStringLiteral("simulated bench already started"));
+    const Options& o = options_;
+    if (o.turntableProtocol != QLatin1String("zaber") && o.turntableProtocol != QLatin1String("grbl"))
+        return fail(
+            QStringLiteral("unknown turntable protocol '%1' (zaber or grbl)").arg(o.turntableProtocol));
+    if (o.gyroProtocol != QLatin1String("gyr") && o.gyroProtocol != QLatin1String("vectornav"))
+        return fail(QStringLiteral("unknown gyro protocol '%1' (gyr or vectornav)").arg(o.gyroProtocol));
+    if (!std::isfinite(o.heading_deg))
+        return fail(QStringLiteral("heading must be a finite number of degrees"));
+    if (!std::isfinite(o.latitude_deg) || std::fabs(o.latitude_deg) > 90.0)
+        return fail(QStringLiteral("latitude must be within -90..90 degrees"));
+    if (!(o.accel > 0.0) || !std::isfinite(o.accel) || o.accel > 1e6)
+        return fail(QStringLiteral("accel must be in (0, 1e6]"));
+    if (!std::isfinite(o.rateHz) || o.rateHz < 0.0 || o.rateHz > 10000.0)
+        return fail(QStringLiteral("rate-hz must be in (0, 10000]"));
+    if (!std::isfinite(o.durationS) || o.durationS < 0.0)
+        return fail(QStringLiteral("duration must be >= 0 s"));
+    const std::string bad = validateSensorSpec(o.sensor);
+    if (!bad.empty())
+        return fail(QStringLiteral("sensor: %1").arg(QString::fromStdString(bad)));
+    QString ferr;
+    const auto plan = parseFaults(o.faults, &ferr);
+    if (!plan)
+        return fail(ferr);
+
+    auto d = std::make_unique<Impl>();
+    d->q = this;
+    d->o = o;
+    d->faults = *plan;
+    std::uint64_t s = o.seed;
+    noise::TurntableParams tp = o.table;
+    tp.seed = noise::splitMix64(s);
+    d->table = std::make_unique<noise::TurntableModel>(tp);
+    SensorSpec spec = o.sensor;
+    if (o.gyroProtocol == QLatin1String("gyr") && o.rateHz > 0.0)
+        spec.rate_hz = o.rateHz;
+    if (o.gyroProtocol == QLatin1String("vectornav"))
+        spec.rate_hz = 40.0;
+    d->gyro = std::make_unique<noise::GyroModel>(spec, o.heading_deg, o.latitude_deg, o.seed);
+    d->faultRng = noise::Random(noise::splitMix64(s));
+    d->axisRng = noise::Random(noise::splitMix64(s));
+    const std::uint64_t rejectSeed = noise::splitMix64(s);
+    if (o.turntableProtocol == QLatin1String("zaber"))
+        d->tableEmu = std::make_unique<ZaberEmulator>(d->table.get(), o.zaber);
+    else
+        d->tableEmu = std::make_unique<GrblEmulator>(d->table.get(), o.grbl);
+    d->tableEmu->setRejectMoves(plan->turntableRejectFraction, rejectSeed);
+    if (o.gyroProtocol == QLatin1String("gyr"))
+        d->gyroEmu = std::make_unique<GyrEmulator>(spec.rate_hz);
+    else
+        d->gyroEmu = std::make_unique<VectorNavEmulator>();
+    Impl* raw = d.get();
+    d->tableEmu->log = [raw](const QString& l) { raw->logLine("turntable", l); };
+    d->gyroEmu->log = [raw](const QString& l) { raw->logLine("gyro", l); };
+    d->currentRate = d->gyroEmu->outputRateHz();
+
+    QString err;
+    if (!d->tablePty.open(&err) || !d->gyroPty.open(&err)) {
+        d->tablePty.close();
+        return fail(err);
+    }
+    if (!pointLink(o.linkDir, QStringLiteral("turntable"), d->tablePty.path, &err) ||
+        !pointLink(o.linkDir, QStringLiteral("gyro"), d->gyroPty.path, &err)) {
+        d->tablePty.close();
+        d->gyroPty.close();
+        return fail(err);
+    }
+    d->tablePty.out += d->tableEmu->powerUp();
+    d->running.store(true);
+    d_ = std::move(d);
+    d_->thread = std::thread([raw] { raw->run(); });
+    return true;
+}
+
+void SimulatedBench::stop() {
+    if (!d_)
+        return;
+    d_->running.store(false);
+    if (d_->thread.joinable())
+        d_->thread.join();
+    d_->tablePty.close();
+    d_->gyroPty.close();
+    if (!d_->o.linkDir.isEmpty()) {
+        QFile::remove(d_->o.linkDir + QStringLiteral("/turntable"));
+        QFile::remove(d_->o.linkDir + QStringLiteral("/gyro"));
+    }
+    d_.reset();
+}
+
+bool SimulatedBench::isRunning() const {
+    return d_ && d_->running.load();
+}
+
+QString SimulatedBench::turntablePath() const {
+    if (!d_)
+        return {};
+    std::lock_guard<std::mutex> lock(d_->mutex);
+    return d_->tablePty.path;
+}
+
+QString SimulatedBench::gyroPath() const {
+    if (!d_)
+        return {};
+    std::lock_guard<std::mutex> lock(d_->mutex);
+    return d_->gyroPty.path;
+}
+
+double SimulatedBench::simulatedTimeS() const {
+    return d_ ? d_->simTime.load() : 0.0;
+}
+
+} // namespace northseek::emulators
