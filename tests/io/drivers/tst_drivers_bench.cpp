@@ -1,0 +1,253 @@
+// Drivers against the simulated bench over real ptys: four-position measurements through Zaber + $GYR and
+// GRBL + VectorNav recover the simulated heading within its sigma; a gyro hang-up is detected within 1 s and
+// the driver reconnects; a stalled table ends in a timeout error naming the target and the last position.
+#include "core/io/devices.h"
+#include "core/io/emulators/simulated_bench.h"
+#include "core/math/units.h"
+
+#include <QRegularExpression>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QtTest>
+#include <cmath>
+
+using namespace northseek;
+using namespace northseek::io;
+
+namespace {
+
+// White rate noise only (the FOG preset's ARW, no flicker): then the standard errors of the dwell means are
+// the whole error budget and "within its sigma" is a sharp statement.
+SensorSpec whiteFog(double rateHz) {
+    SensorSpec s = *sensorPreset("fog");
+    s.noise.bias_instability_deg_per_h = 0.0;
+    s.noise.rrw_deg_per_h_per_sqrt_h = 0.0;
+    s.noise.rate_ramp_deg_per_h2 = 0.0;
+    s.noise.quantization_deg = 0.0;
+    s.rate_hz = rateHz;
+    return s;
+}
+
+struct Stream {
+    QVector<GyroReading> readings;
+    QStringList errors, warnings;
+    QList<QPair<double, quint64>> gaps;
+    void attach(GyroSource* g, QObject* ctx) {
+        QObject::connect(g, &GyroSource::readingsReady, ctx,
+                         [this](const QVector<GyroReading>& r) { readings += r; });
+        QObject::connect(g, &GyroSource::error, ctx, [this](const QString& m) { errors << m; });
+        QObject::connect(g, &GyroSource::warning, ctx, [this](const QString& m) { warnings << m; });
+        QObject::connect(g, &GyroSource::gapDetected, ctx, [this](double t, quint64 n) {
+            gaps.append({t, n});
+        });
+    }
+    double lastT() const { return readings.isEmpty() ? -1.0 : readings.back().t_s; }
+};
+
+double wrap180(double d) {
+    d = std::fmod(d + 180.0, 360.0);
+    if (d < 0)
+        d += 360.0;
+    return d - 180.0;
+}
+
+} // namespace
+
+class TestDriversBench : public QObject {
+    Q_OBJECT
+private:
+    // Moves to 0/90/180/270, dwells `dwell_s` of gyro time after `settle_s`, returns heading and its sigma
+    // from the dwell means' standard errors: psi = atan2(w270 - w90, w0 - w180) (METHOD.md section 3).
+    void fourPosition(const QString& tableProto, const QString& gyroProto, double heading, double rateHz) {
+        QTemporaryDir dir;
+        emulators::SimulatedBench::Options o;
+        o.turntableProtocol = tableProto;
+        o.gyroProtocol = gyroProto;
+        o.heading_deg = heading;
+        o.latitude_deg = 29.5;
+        o.sensor = whiteFog(rateHz);
+        o.rateHz = rateHz;
+        o.seed = 11;
+        o.accel = 40.0;
+        o.linkDir = dir.path();
+        emulators::SimulatedBench bench(o);
+        QString err;
+        QVERIFY2(bench.start(&err), qPrintable(err));
+
+        TurntableSettings ts;
+        ts.pollHz = 20.0; // the bench runs 40x real time: poll often so a finished move is seen promptly
+        GyroSettings gs;
+        gs.rateHz = rateHz;
+        auto table = makeTurntable(tableProto, dir.filePath(QStringLiteral("turntable")), ts, &err);
+        auto gyro = makeGyroSource(gyroProto, dir.filePath(QStringLiteral("gyro")), gs, &err);
+        QVERIFY2(table && gyro, qPrintable(err));
+        QStringList tableErrors;
+        connect(table.get(), &Turntable::error, this, [&](const QString& m) { tableErrors << m; });
+        Stream s;
+        s.attach(gyro.get(), this);
+        QSignalSpy finished(table.get(), &Turntable::moveFinished);
+        table->open();
+        gyro->open();
+        gyro->start();
+        QTRY_VERIFY_WITH_TIMEOUT(table->state() == DeviceState::Connected, 5000);
+        QTRY_VERIFY_WITH_TIMEOUT(gyro->state() == DeviceState::Connected, 5000);
+        QVERIFY(!table->identity().model.isEmpty());
+        QVERIFY(!gyro->identity().model.isEmpty());
+
+        const double settle = 2.0, dwell = 30.0;
+        double mean[4], sem[4];
+        const double angles[4] = {0, 90, 180, 270};
+        for (int k = 0; k < 4; ++k) {
+            const int before = finished.count();
+            table->moveAbsolute(angles[k]);
+            QTRY_VERIFY_WITH_TIMEOUT(finished.count() > before || !tableErrors.isEmpty(), 20000);
+            QVERIFY2(tableErrors.isEmpty(), qPrintable(tableErrors.join(QLatin1Char('\n'))));
+            QVERIFY2(
+                std::fabs(wrap180(table->position() - angles[k])) < 0.01,
+                qPrintable(QStringLiteral("table at %1, wanted %2").arg(table->position()).arg(angles[k])));
+            // Dwell counted in gyro time from the first reading after the move ended.
+            const int first = s.readings.size();
+            QTRY_VERIFY_WITH_TIMEOUT(s.readings.size() > first, 5000);
+            const double t0 = s.readings[first].t_s + settle;
+            QTRY_VERIFY_WITH_TIMEOUT(s.lastT() > t0 + dwell, 30000);
+            double sum = 0, sum2 = 0;
+            long n = 0;
+            for (int i = first; i < s.readings.size(); ++i) {
+                const auto& r = s.readings[i];
+                if (r.t_s > t0 && r.t_s <= t0 + dwell) {
+                    sum += r.rate_dps;
+                    sum2 += r.rate_dps * r.rate_dps;
+                    ++n;
+                }
+            }
+            QVERIFY(n > long(0.95 * dwell * rateHz));
+            mean[k] = sum / n;
+            sem[k] = std::sqrt((sum2 / n - mean[k] * mean[k]) / (n - 1));
+        }
+        const double c = (mean[0] - mean[2]) / 2, sn = (mean[3] - mean[1]) / 2;
+        const double vc = (sem[0] * sem[0] + sem[2] * sem[2]) / 4,
+                     vs = (sem[1] * sem[1] + sem[3] * sem[3]) / 4;
+        const double a2 = c * c + sn * sn;
+        double psi = units::radToDeg(std::atan2(sn, c));
+        if (psi < 0)
+            psi += 360.0;
+        const double sigma = units::radToDeg(std::sqrt((sn * sn * vc + c * c * vs) / (a2 * a2)));
+        const double error = wrap180(psi - heading);
+        qInfo("%s+%s: heading %.3f deg (true %.3f), sigma %.3f deg, error %.2f sigma; amplitude %.4e deg/s "
+              "(expected %.4e)",
+              qPrintable(tableProto), qPrintable(gyroProto), psi, heading, sigma, error / sigma,
+              std::sqrt(a2), units::horizontalEarthRateDegPerS(29.5));
+        QVERIFY2(sigma < 1.0, "sigma too large for the test to mean anything");
+        QVERIFY2(std::fabs(error) < 3.0 * sigma,
+                 qPrintable(QStringLiteral("error %1 deg, sigma %2").arg(error).arg(sigma)));
+        QVERIFY(std::fabs(std::sqrt(a2) / units::horizontalEarthRateDegPerS(29.5) - 1.0) < 0.2);
+        const GyroCounters cnt = gyro->counters();
+        QCOMPARE(cnt.bad, quint64(0));
+        QCOMPARE(cnt.gaps, quint64(0));
+        QVERIFY(s.errors.isEmpty());
+    }
+
+private slots:
+    void initTestCase() { qRegisterMetaType<DeviceState>(); }
+
+    void fourPositionZaberGyr() {
+        fourPosition(QStringLiteral("zaber"), QStringLiteral("gyr"), 123.4, 200.0);
+    }
+    void fourPositionGrblVectorNav() {
+        fourPosition(QStringLiteral("grbl"), QStringLiteral("vectornav"), 301.7, 200.0);
+    }
+
+    void gyroHangupDetectedAndReconnected() {
+        QTemporaryDir dir;
+        emulators::SimulatedBench::Options o;
+        o.gyroProtocol = QStringLiteral("gyr");
+        o.sensor = whiteFog(200.0);
+        o.rateHz = 200.0;
+        o.accel = 5.0;
+        o.linkDir = dir.path();
+        o.faults = QStringList{QStringLiteral("gyro-hangup-at=4,for=3")};
+        emulators::SimulatedBench bench(o);
+        QString err;
+        QVERIFY2(bench.start(&err), qPrintable(err));
+        GyroSettings gs;
+        gs.reconnectMin_s = 0.05;
+        gs.reconnectMax_s = 0.2;
+        auto gyro = makeGyroSource(QStringLiteral("gyr"), dir.filePath(QStringLiteral("gyro")), gs, &err);
+        QVERIFY(gyro);
+        Stream s;
+        s.attach(gyro.get(), this);
+        QElapsedTimer clock;
+        clock.start();
+        qint64 closedAt = -1, lostAt = -1, backAt = -1;
+        connect(&bench, &emulators::SimulatedBench::portClosed, this, [&](const QString& role) {
+            if (role == QLatin1String("gyro"))
+                closedAt = clock.elapsed();
+        });
+        connect(gyro.get(), &GyroSource::stateChanged, this, [&](DeviceState st, const QString&) {
+            if (st == DeviceState::Reconnecting && lostAt < 0)
+                lostAt = clock.elapsed();
+            if (st == DeviceState::Connected && lostAt >= 0 && backAt < 0)
+                backAt = clock.elapsed();
+        });
+        gyro->start();
+        QTRY_VERIFY_WITH_TIMEOUT(gyro->state() == DeviceState::Connected, 5000);
+        QTRY_VERIFY_WITH_TIMEOUT(closedAt >= 0, 5000);
+        QTRY_VERIFY_WITH_TIMEOUT(lostAt >= 0, 1000);
+        qInfo("hang-up noticed %lld ms after the port closed", lostAt - closedAt);
+        QVERIFY(lostAt - closedAt < 1000);
+        QTRY_VERIFY_WITH_TIMEOUT(backAt >= 0, 5000);
+        const double tBack = s.lastT();
+        QTRY_VERIFY_WITH_TIMEOUT(s.lastT() > tBack + 1.0, 5000); // readings flow again
+        QCOMPARE(gyro->counters().reconnects, quint64(1));
+        // The outage shows as one gap in device time, about 3 s * 200 Hz samples.
+        QVERIFY(!s.gaps.isEmpty());
+        quint64 missed = 0;
+        for (const auto& g : s.gaps)
+            missed += g.second;
+        QVERIFY2(missed > 500 && missed < 700, qPrintable(QStringLiteral("missed %1").arg(missed)));
+        for (int i = 1; i < s.readings.size(); ++i)
+            QVERIFY(s.readings[i].t_s > s.readings[i - 1].t_s && s.readings[i].seq > s.readings[i - 1].seq);
+    }
+
+    void stalledTableTimesOutWithNumbers() {
+        QTemporaryDir dir;
+        emulators::SimulatedBench::Options o;
+        o.turntableProtocol = QStringLiteral("zaber");
+        o.sensor = whiteFog(100.0);
+        o.accel = 5.0;
+        o.linkDir = dir.path();
+        o.faults = QStringList{QStringLiteral("turntable-stall-at=3")};
+        emulators::SimulatedBench bench(o);
+        QString err;
+        QVERIFY2(bench.start(&err), qPrintable(err));
+        TurntableSettings ts;
+        ts.moveTimeout_s = 2.0;
+        ts.pollHz = 10.0;
+        auto table =
+            makeTurntable(QStringLiteral("zaber"), dir.filePath(QStringLiteral("turntable")), ts, &err);
+        QVERIFY(table);
+        QStringList errors;
+        connect(table.get(), &Turntable::error, this, [&](const QString& m) { errors << m; });
+        QSignalSpy finished(table.get(), &Turntable::moveFinished);
+        table->open();
+        QTRY_VERIFY_WITH_TIMEOUT(table->state() == DeviceState::Connected, 5000);
+        table->moveAbsolute(180.0);
+        QTRY_VERIFY_WITH_TIMEOUT(!errors.isEmpty(), 6000);
+        QCOMPARE(finished.count(), 0);
+        const QString m = errors.first();
+        qInfo("%s", qPrintable(m));
+        QVERIFY(m.startsWith(QStringLiteral("turntable did not reach 180.000 deg within 2.0 s (at ")));
+        const auto at = QRegularExpression(QStringLiteral("\\(at ([0-9.]+) deg")).match(m);
+        QVERIFY(at.hasMatch());
+        const double last = at.captured(1).toDouble();
+        QVERIFY2(last > 1.0 && last < 179.0, qPrintable(m)); // stalled part-way
+        QVERIFY(std::fabs(last - table->position()) < 0.5);
+    }
+};
+
+int runBenchDriverTests(int argc, char** argv) {
+    TestDriversBench t;
+    return QTest::qExec(&t, argc, argv);
+}
+
+#include "tst_drivers_bench.moc"
