@@ -165,18 +165,18 @@ void CompassDial::renderTo(QPainter& p, const QRectF& target) const {
         lf.setBold(isCardinal);
         p.setFont(lf);
         p.setPen(a == 0 ? northRed : fg);
-        const QPointF at = polar(c, r * 0.74, a);
+        const QPointF at = polar(c, r * 0.78, a);
         const QRectF tb(at.x() - sm.horizontalAdvance(label), at.y() - sm.height() / 2,
                         2 * sm.horizontalAdvance(label), sm.height());
         p.drawText(tb, Qt::AlignCenter, label);
     }
 
-    // Needle: the sensitive axis at table 0.
+    // Needle: the sensitive axis at table 0. It stays inside the label ring so it never hides a label.
     if (valid_) {
         QPainterPath needle;
-        needle.moveTo(polar(c, r * 0.86, heading_));
+        needle.moveTo(polar(c, r * 0.64, heading_));
         needle.lineTo(polar(c, r * 0.09, heading_ + 90));
-        needle.lineTo(polar(c, r * 0.22, heading_ + 180));
+        needle.lineTo(polar(c, r * 0.18, heading_ + 180));
         needle.lineTo(polar(c, r * 0.09, heading_ - 90));
         needle.closeSubpath();
         p.setPen(QPen(fg, 1));

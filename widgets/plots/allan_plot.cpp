@@ -59,19 +59,20 @@ AllanPlot::AllanPlot(QWidget* parent) : PlotWidget(parent), d_(std::make_unique<
         a->setNumberPrecision(0);
         a->grid()->setSubGridVisible(true);
     }
+    // Creation order is drawing order: band, term lines, model, then the measured curve on top.
     d.ciLow = p->addGraph();
     d.ciHigh = p->addGraph();
     d.ciHigh->setChannelFillGraph(d.ciLow);
     d.ciLow->removeFromLegend();
-    d.curve = p->addGraph();
-    d.bars = new QCPErrorBars(p->xAxis, p->yAxis);
-    d.bars->setDataPlottable(d.curve);
-    d.bars->removeFromLegend();
-    d.model = p->addGraph();
     for (auto& t : d.terms) {
         t = p->addGraph();
         t->removeFromLegend();
     }
+    d.model = p->addGraph();
+    d.curve = p->addGraph();
+    d.bars = new QCPErrorBars(p->xAxis, p->yAxis);
+    d.bars->setDataPlottable(d.curve);
+    d.bars->removeFromLegend();
     // Drawn after the graphs: the fitted values sit in the lower-left corner, where the curve (falling from
     // the top left) leaves room.
     d.summary = new QCPItemText(p);
@@ -125,7 +126,7 @@ void AllanPlot::applyColors(const PlotColors& c) {
     d_->bars->setPen(detail::pen(c.measured, 1.2));
     d_->model->setPen(detail::pen(c.model, 2.0, Qt::DashLine));
     for (int i = 0; i < 5; ++i)
-        d_->terms[i]->setPen(detail::pen(c.terms[i], 1.4, Qt::DotLine));
+        d_->terms[i]->setPen(detail::pen(c.terms[i], 1.8, Qt::DotLine));
     d_->summary->setColor(c.foreground);
     d_->summary->setBrush(c.legendBackground);
     d_->summary->setPen(detail::pen(c.grid, 1));

@@ -49,11 +49,8 @@ HeadingConvergencePlot::HeadingConvergencePlot(QWidget* parent)
             d.top->axis(QCPAxis::atBottom), qOverload<const QCPRange&>(&QCPAxis::setRange));
     QCPAxis* sy = d.bottom->axis(QCPAxis::atLeft);
     sy->setScaleType(QCPAxis::stLogarithmic);
-    QSharedPointer<QCPAxisTickerLog> logTicker(new QCPAxisTickerLog);
-    sy->setTicker(logTicker);
-    sy->setNumberFormat(QStringLiteral("gb"));
-    sy->setNumberPrecision(0);
-    sy->grid()->setSubGridVisible(true);
+    sy->setTicker(QSharedPointer<QCPAxisTicker>(new detail::Ticker125));
+    d.top->axis(QCPAxis::atLeft)->setTicker(QSharedPointer<QCPAxisTicker>(new detail::TickerWrap360));
 
     QCPAxis* x = d.top->axis(QCPAxis::atBottom);
     QCPAxis* y = d.top->axis(QCPAxis::atLeft);
@@ -63,6 +60,7 @@ HeadingConvergencePlot::HeadingConvergencePlot(QWidget* parent)
     d.bandLo->removeFromLegend();
     d.truth = p->addGraph(x, y);
     d.estimate = p->addGraph(x, y);
+    d.estimate->removeFromLegend(); // the band's entry names both
     QCPAxis* bx = d.bottom->axis(QCPAxis::atBottom);
     d.predicted = p->addGraph(bx, sy);
     d.target = p->addGraph(bx, sy);
@@ -74,6 +72,7 @@ HeadingConvergencePlot::HeadingConvergencePlot(QWidget* parent)
     p->legend->setFillOrder(QCPLegend::foColumnsFirst);
     p->legend->setWrap(3);
     p->plotLayout()->setRowStretchFactor(0, 0.001);
+    p->plotLayout()->setRowStretchFactor(1, 1.3);
     p->legend->setMargins(QMargins(4, 2, 4, 2));
     retranslate();
     restyle();
@@ -87,9 +86,9 @@ void HeadingConvergencePlot::retranslate() {
     d_->bottom->axis(QCPAxis::atLeft)->setLabel(tr("1σ (°)"));
     d_->bottom->axis(QCPAxis::atBottom)->setLabel(tr("Elapsed time (h:mm:ss)"));
     d_->estimate->setName(tr("Estimate"));
-    d_->bandHi->setName(tr("± 1σ"));
+    d_->bandHi->setName(tr("Estimate ± 1σ"));
     d_->truth->setName(tr("True heading (simulation)"));
-    d_->sigma->setName(tr("Estimator σ"));
+    d_->sigma->setName(tr("Estimator 1σ"));
     d_->predicted->setName(tr("Predicted σ (planner)"));
     d_->target->setName(tr("Target"));
 }

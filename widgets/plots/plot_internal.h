@@ -9,6 +9,20 @@
 
 namespace northseek::widgets::detail {
 
+// Log axis ticks at 1, 2, 5 x 10^k (readable over one or two decades, where decade ticks alone are too few).
+class Ticker125 : public QCPAxisTicker {
+protected:
+    QVector<double> createTickVector(double tickStep, const QCPRange& range) override;
+    int getSubTickCount(double) override { return 0; }
+    QString getTickLabel(double tick, const QLocale& locale, QChar formatChar, int precision) override;
+};
+
+// Linear ticks labelled modulo 360 (an unwrapped heading axis still reads 0..360).
+class TickerWrap360 : public QCPAxisTicker {
+protected:
+    QString getTickLabel(double tick, const QLocale& locale, QChar formatChar, int precision) override;
+};
+
 void styleAxis(QCPAxis* axis, const PlotColors& c, const QFont& font);
 void styleAxisRect(QCPAxisRect* rect, const PlotColors& c, const QFont& font);
 void styleLegend(QCPLegend* legend, const PlotColors& c, const QFont& font);

@@ -105,6 +105,7 @@ PlotWidget::PlotWidget(QWidget* parent) : QWidget(parent), plot_(new QCustomPlot
     layout->addWidget(plot_);
     plot_->setNoAntialiasingOnDrag(true);
     plot_->setPlottingHint(QCP::phCacheLabels, true);
+    plot_->plotLayout()->setMargins(QMargins(4, 4, 4, 2)); // keeps the legend row off the widget's edge
     connect(plot_, &QCustomPlot::beforeReplot, this, [this] {
         if (!rendering_)
             prepareData(dataWidthPx());
@@ -173,6 +174,9 @@ void PlotWidget::flushReplot() {
 
 void PlotWidget::replotNow() {
     pending_ = false;
+    if (!isVisible() && plot_->size() != size())
+        plot_->resize(size()); // never shown: the layout has not sized the plot yet
+
     ReplotScheduler::instance().remove(this);
     plot_->replot(QCustomPlot::rpImmediateRefresh);
 }
@@ -224,6 +228,43 @@ QImage PlotWidget::toImage(const QSize& size, double devicePixelRatio) {
 }
 
 namespace detail {
+
+QVector<double> Ticker125::createTickVector(double, const QCPRange& range) {
+    QVector<double> ticks;
+    if (!(range.lower > 0.0) || !(range.upper > range.lower))
+        return ticks;
+    const int k0 = static_cast<int>(std::floor(std::log10(range.lower))) - 1;
+    const int k1 = static_cast<int>(std::ceil(std::log10(range.upper))) + 1;
+    const double steps[3] = {1.0, 2.0, 5.0};
+    for (int k = k0; k <= k1; ++k)
+        for (double m : steps) {
+            const double v = m * std::pow(10.0, k);
+            if (v >= range.lower * 0.999 && v <= range.upper * 1.001)
+                ticks.push_back(v);
+        }
+    // Over more than ~3 decades 1-2-5 is too dense: keep the decades.
+    if (ticks.size() > 10) {
+        QVector<double> decades;
+        for (double v : ticks)
+            if (std::fabs(std::log10(v) - std::round(std::log10(v))) < 1e-9)
+                decades.push_back(v);
+        return decades;
+    }
+    return ticks;
+}
+
+QString Ticker125::getTickLabel(double tick, const QLocale& locale, QChar, int) {
+    return locale.toString(tick, 'g', 3);
+}
+
+QString TickerWrap360::getTickLabel(double tick, const QLocale& locale, QChar formatChar, int precision) {
+    double w = std::fmod(tick, 360.0);
+    if (w < 0)
+        w += 360.0;
+    if (w > 359.9999)
+        w = 0.0;
+    return QCPAxisTicker::getTickLabel(w, locale, formatChar, precision);
+}
 
 QPen pen(const QColor& colour, double width, Qt::PenStyle style) {
     QPen p(colour, width, style);

@@ -36,7 +36,7 @@ RateAnglePlot::RateAnglePlot(QWidget* parent) : PlotWidget(parent), d_(std::make
     d.resid = new QCPAxisRect(p);
     p->plotLayout()->addElement(1, 0, d.resid);
     p->plotLayout()->setRowStretchFactor(0, 3.0);
-    p->plotLayout()->setRowStretchFactor(1, 1.0);
+    p->plotLayout()->setRowStretchFactor(1, 1.3);
     auto* group = new QCPMarginGroup(p);
     d.main->setMarginGroup(QCP::msLeft | QCP::msRight, group);
     d.resid->setMarginGroup(QCP::msLeft | QCP::msRight, group);
@@ -53,6 +53,7 @@ RateAnglePlot::RateAnglePlot(QWidget* parent) : PlotWidget(parent), d_(std::make
         r->axis(QCPAxis::atBottom)->setRange(-5.0, 365.0);
     }
     d.main->axis(QCPAxis::atBottom)->setTickLabels(false);
+    d.resid->axis(QCPAxis::atLeft)->ticker()->setTickCount(3);
 
     QCPAxis* x = d.main->axis(QCPAxis::atBottom);
     QCPAxis* y = d.main->axis(QCPAxis::atLeft);
