@@ -167,8 +167,9 @@ int main(int argc, char** argv) {
     });
     signalPoll.start(50);
     const int rc = app.exec();
+    const double simulated = bench.simulatedTimeS();
     bench.stop();
     if (o.verbose)
-        std::fprintf(stderr, "northseek-sim: stopped at %.3f s simulated\n", bench.simulatedTimeS());
+        std::fprintf(stderr, "northseek-sim: stopped at %.3f s simulated\n", simulated);
     return rc;
 }

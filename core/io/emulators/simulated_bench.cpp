@@ -18,6 +18,7 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <pty.h>
+#include <sys/ioctl.h>
 #include <termios.h>
 #include <unistd.h>
 
@@ -33,7 +34,28 @@ struct Pty {
     int slave = -1; // held open so a host can come and go without the pty disappearing
     QString path;
     QByteArray out;
+    qint64 writtenSinceCheck = 0;
+    int lastPending = 0;
+    std::chrono::steady_clock::time_point lastConsumed{};
+    bool everConsumed = false;
     bool isOpen() const { return master >= 0; }
+
+    // Whether a host has been reading recently: what we wrote minus what still waits in the slave's input
+    // queue.
+    bool readerActive(std::chrono::steady_clock::time_point now) {
+        if (slave < 0)
+            return false;
+        int pending = 0;
+        if (::ioctl(slave, FIONREAD, &pending) != 0)
+            pending = lastPending;
+        if (writtenSinceCheck - (pending - lastPending) > 0) {
+            lastConsumed = now;
+            everConsumed = true;
+        }
+        lastPending = pending;
+        writtenSinceCheck = 0;
+        return everConsumed && std::chrono::duration<double>(now - lastConsumed).count() < 0.25;
+    }
 
     bool open(QString* error) {
         char name[256] = {};
@@ -63,6 +85,9 @@ struct Pty {
             ::close(slave);
         master = slave = -1;
         out.clear();
+        everConsumed = false;
+        lastPending = 0;
+        writtenSinceCheck = 0;
     }
     QByteArray readAll() {
         QByteArray in;
@@ -81,6 +106,7 @@ struct Pty {
             const ssize_t n = ::write(master, out.constData(), static_cast<size_t>(out.size()));
             if (n <= 0)
                 break;
+            writtenSinceCheck += n;
             out.remove(0, static_cast<int>(n));
         }
     }
@@ -88,6 +114,8 @@ struct Pty {
         out.clear();
         if (slave >= 0)
             ::tcflush(slave, TCIFLUSH); // what the host has not read yet: gone, like an overrun UART
+        lastPending = 0;
+        writtenSinceCheck = 0;
     }
 };
 
@@ -328,7 +356,7 @@ struct SimulatedBench::Impl {
         auto anchorWall = clock::now();
         double anchorSim = 0.0;
         clock::time_point blockedSince{};
-        bool blocked = false;
+        bool blocked = false, gyroReading = false;
         while (running.load()) {
             // Host bytes are handled at the current simulated time.
             if (tablePty.isOpen()) {
@@ -357,9 +385,14 @@ struct SimulatedBench::Impl {
                 caughtUp = advanceTo(target);
             }
             if (!caughtUp) {
-                // The clock waits for a slow reader (an accelerated run stays the same run); a reader that is
-                // gone for good gets its backlog discarded so the bench keeps running.
-                if (!blocked) {
+                // A host that is reading but lags makes the clock wait (an accelerated run stays the same
+                // run); one that reads nothing (not connected, or only talking to the turntable) does not:
+                // its backlog is discarded as an unread UART would lose it, and a host that lags for long
+                // gets the same.
+                if (!gyroReading) {
+                    gyroPty.discardBacklog();
+                    blocked = false;
+                } else if (!blocked) {
                     blocked = true;
                     blockedSince = now;
                 } else if (std::chrono::duration<double>(now - blockedSince).count() > stalledReaderS) {
@@ -373,6 +406,7 @@ struct SimulatedBench::Impl {
             }
             tablePty.flush();
             gyroPty.flush();
+            gyroReading = gyroPty.readerActive(clock::now());
             simTime.store(t);
             if (o.durationS > 0.0 && t >= o.durationS) {
                 tablePty.flush();

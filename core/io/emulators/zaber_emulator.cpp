@@ -56,7 +56,9 @@ QByteArray ZaberEmulator::reply(int axis, const QString& id, bool ok, const QStr
         body += QLatin1Char(' ') + id;
     body += ok ? QStringLiteral(" OK ") : QStringLiteral(" RJ ");
     body += table_->busy() ? QStringLiteral("BUSY ") : QStringLiteral("IDLE ");
-    body += flag() + QLatin1Char(' ') + data;
+    body += flag();
+    if (!data.isEmpty())
+        body += QLatin1Char(' ') + data;
     QByteArray out = "@" + body.toLatin1();
     if (checksum || checksumsAlways_)
         out += ":" + QByteArray::fromStdString(codecs::hex(codecs::zaberLrc(body.toStdString()), 2));

@@ -79,10 +79,17 @@ double GyroModel::rateAt(double t, double table_deg, double table_rate_dps) {
 
     double out = (1.0 + spec_.scale_factor_ppm * 1e-6) * (g.earth_dps + g.table_leak_dps) + g.bias_dps +
                  g.white_dps + g.quantization_dps;
-    if (spec_.range_dps > 0.0)
+    // Rounded to the output word, which saturates at the largest code inside the range.
+    if (spec_.lsb_dps > 0.0) {
+        double codes = std::round(out / spec_.lsb_dps);
+        if (spec_.range_dps > 0.0) {
+            const double top = std::floor(spec_.range_dps / spec_.lsb_dps + 1e-9);
+            codes = std::clamp(codes, -top, top);
+        }
+        out = codes * spec_.lsb_dps;
+    } else if (spec_.range_dps > 0.0) {
         out = std::clamp(out, -spec_.range_dps, spec_.range_dps);
-    if (spec_.lsb_dps > 0.0)
-        out = std::round(out / spec_.lsb_dps) * spec_.lsb_dps;
+    }
     return out;
 }
 

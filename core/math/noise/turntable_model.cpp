@@ -93,8 +93,11 @@ void TurntableModel::step() {
     case Mode::Homing: {
         const double d = target_ - motor_;
         const double dir = d >= 0.0 ? 1.0 : -1.0;
-        // The fastest speed from which the remaining distance can still be braked: sqrt(2 a |d|).
-        const double vDes = dir * std::min(v_limit_, std::sqrt(2.0 * a * std::fabs(d)));
+        // The fastest speed v for this step from which the rest can still be braked at a per step of h:
+        // v h + v (v - a h) / (2 a) <= |d|  =>  v = (-a h + sqrt(a^2 h^2 + 8 a |d|)) / 2 (-> sqrt(2 a |d|) as
+        // h -> 0).
+        const double vBrake = 0.5 * (-a * h + std::sqrt(a * a * h * h + 8.0 * a * std::fabs(d)));
+        const double vDes = dir * std::min(v_limit_, vBrake);
         vel_ += std::clamp(vDes - vel_, -a * h, a * h);
         const double stepDist = vel_ * h;
         const double total = target_ - move_start_;

@@ -1,0 +1,4 @@
+northseek_add_qtest(tst_noise SOURCES tst_noise.cpp LIBS northseek_noise northseek_allan)
+# Hours of simulated data through the Allan fit, over several seeds: `make soak`.
+northseek_add_qtest(tst_noise_soak SOURCES tst_noise_soak.cpp LIBS northseek_noise northseek_allan LABELS soak
+                    TIMEOUT 3600)
