@@ -1,14 +1,228 @@
+// northseek-cli plan: predicted heading sigma versus time for each scheme, and the fastest one to a target
+// (METHOD.md section 4). Exit 0 ok, 2 usage error, 3 bad input.
 #include "app/cli/cli_support.h"
 #include "app/cli/commands.h"
+#include "core/math/northfinding/estimators.h"
+#include "core/math/northfinding/planner.h"
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+
+#include <cmath>
 
 namespace northseek::cli {
 
-// Placeholder until issue #4 lands: answers --help and says plainly that the command is not there yet.
+bool readNoiseModel(const QString& spec, NoiseModel* out, QString* error); // cmd_analyze.cpp
+
+namespace {
+
+const QString command = QStringLiteral("plan");
+using namespace northfinding;
+
+QJsonValue num(double v) {
+    return std::isfinite(v) ? QJsonValue(v) : QJsonValue(QJsonValue::Null);
+}
+
+QJsonObject parametersJson(const PlanPrediction& p) {
+    QJsonObject o;
+    o.insert(QStringLiteral("description"), QString::fromStdString(p.description));
+    o.insert(QStringLiteral("overhead_s"), p.parameters.overhead_s);
+    switch (p.scheme) {
+    case Scheme::TwoPosition:
+        o.insert(QStringLiteral("positions_deg"), QJsonArray{0.0, 180.0});
+        o.insert(QStringLiteral("heading"),
+                 QStringLiteral("best case: sensitive axis east or west at the first "
+                                "position; near north/south sigma grows as 1/|sin psi|"));
+        break;
+    case Scheme::FourPosition:
+        o.insert(QStringLiteral("positions_deg"), QJsonArray{0.0, 90.0, 180.0, 270.0});
+        break;
+    case Scheme::NPosition:
+        o.insert(QStringLiteral("positions"), p.parameters.positions);
+        o.insert(QStringLiteral("sweeps"), p.parameters.sweeps);
+        o.insert(QStringLiteral("order"),
+                 p.parameters.sweeps >= 2 ? QStringLiteral("forward-then-back") : QStringLiteral("forward"));
+        o.insert(QStringLiteral("drift_term"), QStringLiteral("linear"));
+        break;
+    case Scheme::Continuous:
+        o.insert(QStringLiteral("rotation_rate_dps"), p.parameters.rotation_rate_dps);
+        break;
+    }
+    return o;
+}
+
+QString duration(double s) {
+    if (!std::isfinite(s))
+        return QStringLiteral("unreachable");
+    if (s < 120.0)
+        return QStringLiteral("%1 s").arg(s, 0, 'f', 0);
+    if (s < 7200.0)
+        return QStringLiteral("%1 min").arg(s / 60.0, 0, 'f', 1);
+    return QStringLiteral("%1 h").arg(s / 3600.0, 0, 'f', 2);
+}
+
+} // namespace
+
 int runPlan(const QStringList& args) {
     QCommandLineParser parser;
-    if (const int rc = parseOrExit(parser, QStringLiteral("plan"), QStringLiteral("(arrives with issue #4)"), args); rc >= 0)
+    const QCommandLineOption sensor(QStringLiteral("sensor"),
+                                    QStringLiteral("Sensor preset (scc1300, adis16495, fog) or the JSON of "
+                                                   "`northseek-cli allan --json` (its noise object)."),
+                                    QStringLiteral("PRESET|ALLAN.json"));
+    const QCommandLineOption latitude(QStringLiteral("latitude"),
+                                      QStringLiteral("Latitude, degrees north positive."),
+                                      QStringLiteral("DEG"));
+    const QCommandLineOption target(
+        QStringLiteral("target-deg"),
+        QStringLiteral("Target 1-sigma heading error; the recommendation is the fastest "
+                       "scheme to it."),
+        QStringLiteral("X"));
+    const QCommandLineOption time(QStringLiteral("time-s"),
+                                  QStringLiteral("Time budget sigma is reported at (default 7200)."),
+                                  QStringLiteral("T"), QStringLiteral("7200"));
+    const QCommandLineOption overhead(QStringLiteral("overhead-s"),
+                                      QStringLiteral("Move + settle time per position (default 5)."),
+                                      QStringLiteral("S"), QStringLiteral("5"));
+    const QCommandLineOption positions(QStringLiteral("positions"),
+                                       QStringLiteral("n-position: number of positions (default 36)."),
+                                       QStringLiteral("N"), QStringLiteral("36"));
+    const QCommandLineOption sweeps(
+        QStringLiteral("sweeps"),
+        QStringLiteral("n-position: sweeps, alternating forward and back (default 2)."), QStringLiteral("K"),
+        QStringLiteral("2"));
+    const QCommandLineOption rotation(QStringLiteral("rotation-rate-dps"),
+                                      QStringLiteral("continuous: table rate in deg/s (default 6)."),
+                                      QStringLiteral("R"), QStringLiteral("6"));
+    const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print JSON."));
+    parser.addOptions({sensor, latitude, target, time, overhead, positions, sweeps, rotation, json});
+    if (const int rc = parseOrExit(
+            parser, command, QStringLiteral("Predicted heading sigma versus time for each scheme."), args);
+        rc >= 0)
         return rc;
-    return fail(QStringLiteral("plan"), QStringLiteral("this command is not in this build yet (issue #4)"), UsageError);
+    if (!parser.positionalArguments().isEmpty())
+        return fail(
+            command,
+            QStringLiteral("unexpected argument '%1' (see --help)").arg(parser.positionalArguments().first()),
+            UsageError);
+    if (!parser.isSet(sensor) || !parser.isSet(latitude))
+        return fail(command, QStringLiteral("--sensor and --latitude are required (see --help)"), UsageError);
+
+    auto number = [&](const QCommandLineOption& o, double* v) {
+        bool ok = true;
+        *v = parser.value(o).toDouble(&ok);
+        return ok && std::isfinite(*v);
+    };
+    PlanRequest req;
+    if (!number(latitude, &req.latitude_deg))
+        return fail(command, QStringLiteral("--latitude must be a number of degrees"), UsageError);
+    if (const std::string msg = validateLatitude(req.latitude_deg); !msg.empty())
+        return fail(command, QString::fromStdString(msg), BadInput);
+    if (parser.isSet(target) && (!number(target, &req.target_deg) || !(req.target_deg > 0.0)))
+        return fail(command, QStringLiteral("--target-deg must be a positive number of degrees"), UsageError);
+    if (!number(time, &req.time_s) || !(req.time_s > 0.0))
+        return fail(command, QStringLiteral("--time-s must be a positive number of seconds"), UsageError);
+    double ov = 5.0, npos = 36, nsw = 2, rate = 6.0;
+    if (!number(overhead, &ov) || ov < 0.0)
+        return fail(command, QStringLiteral("--overhead-s must be a number >= 0"), UsageError);
+    if (!number(positions, &npos) || npos < 3 || npos > 720 || npos != std::floor(npos))
+        return fail(command, QStringLiteral("--positions must be a whole number from 3 to 720"), UsageError);
+    if (!number(sweeps, &nsw) || nsw < 1 || nsw > 100 || nsw != std::floor(nsw))
+        return fail(command, QStringLiteral("--sweeps must be a whole number from 1 to 100"), UsageError);
+    if (!number(rotation, &rate) || !(rate > 0.0))
+        return fail(command, QStringLiteral("--rotation-rate-dps must be a positive number"), UsageError);
+    QString err;
+    if (!readNoiseModel(parser.value(sensor), &req.noise, &err))
+        return fail(command, err, BadInput);
+
+    Recommendation r;
+    for (const auto& p :
+         {SchemeParameters{Scheme::TwoPosition, 2, 1, ov, rate},
+          SchemeParameters{Scheme::FourPosition, 4, 1, ov, rate},
+          SchemeParameters{Scheme::NPosition, static_cast<int>(npos), static_cast<int>(nsw), ov, rate},
+          SchemeParameters{Scheme::Continuous, 0, 0, ov, rate}})
+        r.schemes.push_back(predictScheme(p, req));
+    {
+        // Same rule as northfinding::recommend(), over the schemes as configured here.
+        const bool haveTarget = req.target_deg > 0.0;
+        double best = std::numeric_limits<double>::infinity();
+        for (int i = 0; i < static_cast<int>(r.schemes.size()); ++i) {
+            const double v = haveTarget ? r.schemes[i].time_to_target_s : r.schemes[i].sigma_deg_at_time;
+            if (v < best) {
+                best = v;
+                r.recommended = i;
+            }
+        }
+        if (r.recommended >= 0)
+            r.reason = haveTarget ? QStringLiteral("%1 reaches %2 deg fastest (%3)")
+                                        .arg(QString::fromStdString(r.schemes[r.recommended].name))
+                                        .arg(req.target_deg)
+                                        .arg(duration(best))
+                                        .toStdString()
+                                  : QStringLiteral("%1 gives the smallest sigma (%2 deg) in %3")
+                                        .arg(QString::fromStdString(r.schemes[r.recommended].name))
+                                        .arg(best, 0, 'f', 3)
+                                        .arg(duration(req.time_s))
+                                        .toStdString();
+        else
+            r.reason = "no scheme reaches the target within 7 days with this sensor";
+    }
+
+    if (parser.isSet(json)) {
+        QJsonObject o;
+        o.insert(QStringLiteral("latitude_deg"), req.latitude_deg);
+        o.insert(QStringLiteral("time_s"), req.time_s);
+        o.insert(QStringLiteral("target_deg"), num(req.target_deg));
+        QJsonObject n;
+        n.insert(QStringLiteral("quantization_deg"), req.noise.quantization_deg);
+        n.insert(QStringLiteral("arw_deg_per_sqrt_h"), req.noise.arw_deg_per_sqrt_h);
+        n.insert(QStringLiteral("bias_instability_deg_per_h"), req.noise.bias_instability_deg_per_h);
+        n.insert(QStringLiteral("rrw_deg_per_h_per_sqrt_h"), req.noise.rrw_deg_per_h_per_sqrt_h);
+        n.insert(QStringLiteral("rate_ramp_deg_per_h2"), req.noise.rate_ramp_deg_per_h2);
+        o.insert(QStringLiteral("noise"), n);
+        QJsonArray schemes;
+        for (const auto& p : r.schemes) {
+            QJsonObject s;
+            s.insert(QStringLiteral("scheme"), QString::fromStdString(p.name));
+            s.insert(QStringLiteral("parameters"), parametersJson(p));
+            s.insert(QStringLiteral("method"), QString::fromStdString(p.method));
+            s.insert(QStringLiteral("sigma_deg_at_time"), num(p.sigma_deg_at_time));
+            s.insert(QStringLiteral("time_to_target_s"), num(p.time_to_target_s));
+            QJsonArray t, sg;
+            for (size_t i = 0; i < p.time_s.size(); ++i) {
+                t.append(p.time_s[i]);
+                sg.append(p.sigma_deg[i]);
+            }
+            s.insert(QStringLiteral("curve"),
+                     QJsonObject{{QStringLiteral("time_s"), t}, {QStringLiteral("sigma_deg"), sg}});
+            schemes.append(s);
+        }
+        o.insert(QStringLiteral("schemes"), schemes);
+        o.insert(QStringLiteral("recommended"),
+                 r.recommended >= 0 ? QJsonValue(QString::fromStdString(r.schemes[r.recommended].name))
+                                    : QJsonValue(QJsonValue::Null));
+        o.insert(QStringLiteral("reason"), QString::fromStdString(r.reason));
+        printOut(QString::fromUtf8(QJsonDocument(o).toJson(QJsonDocument::Indented)));
+        return Ok;
+    }
+    QString text = QStringLiteral("Latitude %1 deg, ARW %2 deg/sqrt(h), bias instability %3 deg/h\n")
+                       .arg(req.latitude_deg)
+                       .arg(req.noise.arw_deg_per_sqrt_h)
+                       .arg(req.noise.bias_instability_deg_per_h);
+    text += QStringLiteral("%1 %2 %3  %4\n")
+                .arg(QStringLiteral("scheme"), -14)
+                .arg(QStringLiteral("sigma at %1").arg(duration(req.time_s)), -18)
+                .arg(QStringLiteral("to target"), -14)
+                .arg(QStringLiteral("parameters"));
+    for (const auto& p : r.schemes)
+        text += QStringLiteral("%1 %2 %3  %4\n")
+                    .arg(QString::fromStdString(p.name), -14)
+                    .arg(QStringLiteral("%1 deg").arg(p.sigma_deg_at_time, 0, 'f', 3), -18)
+                    .arg(req.target_deg > 0.0 ? duration(p.time_to_target_s) : QStringLiteral("-"), -14)
+                    .arg(QString::fromStdString(p.description));
+    text += QStringLiteral("recommended: %1\n").arg(QString::fromStdString(r.reason));
+    printOut(text);
+    return Ok;
 }
 
 } // namespace northseek::cli
