@@ -32,10 +32,11 @@ run: build
 test: build
 	cd $(BUILD) && QT_QPA_PLATFORM=offscreen ctest --output-on-failure -j $(JOBS) --label-exclude 'soak|fuzz'
 
-# Headless: a simulated 36-position experiment through the real serial path, then its report.
+# Headless: the paper's 36-position experiment (about 2 h of gyro time) on the simulated bench, through the real
+# serial path (emulators on pseudo-terminals, drivers, sequencer, recorder) at 400x, then its report.
 demo: build
 	@mkdir -p demo-out
-	$(BUILD)/app/northseek-cli run --plan resources/plans/four-position.json --sim --sim-heading 123.4 \
+	$(BUILD)/app/northseek-cli run --plan resources/plans/thirty-six-position.json --sim --sim-heading 123.4 \
 	    --accel 400 --latitude 29.5 --out demo-out --json > demo-out/result.json
 	@cat demo-out/result.json
 	@dir=$$(sed -n 's/.*"session_dir": *"\([^"]*\)".*/\1/p' demo-out/result.json); \

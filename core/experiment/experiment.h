@@ -57,6 +57,7 @@ struct ExperimentConfig {
     DeviceSettings devices;
     double reconnectTimeoutS = 30.0; // a lost device may take this long (host time) to come back
     double connectTimeoutS = 30.0;
+    bool homeFirst = true; // home a turntable that reports no reference before the first move
 };
 
 // The `analyze` default on a session, used for the live estimate and the final result, so the result `run`

@@ -235,6 +235,13 @@ PlanResult loadPlanFile(const QString& path) {
     return r;
 }
 
+PlanResult loadPlanFileOrPreset(const QString& arg) {
+    const QString preset = QStringLiteral(":/plans/%1.json").arg(arg);
+    if (!QFileInfo::exists(arg) && !arg.contains(QLatin1Char('/')) && QFileInfo::exists(preset))
+        return loadPlanFile(preset);
+    return loadPlanFile(arg);
+}
+
 QJsonObject planToJson(const Plan& p) {
     QJsonObject o;
     o.insert(QStringLiteral("name"), p.name);

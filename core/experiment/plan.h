@@ -51,7 +51,9 @@ struct PlanResult {
 PlanResult parsePlan(const QJsonObject& json);
 PlanResult parsePlan(const QByteArray& jsonText); // also reports JSON syntax errors with their offset
 PlanResult loadPlanFile(const QString& path);     // a file path or a resource path (":/plans/x.json")
-QJsonObject planToJson(const Plan& plan);         // parsePlan(planToJson(p)) == p
+// A file, or the id of an embedded preset ("four-position" -> ":/plans/four-position.json").
+PlanResult loadPlanFileOrPreset(const QString& fileOrId);
+QJsonObject planToJson(const Plan& plan); // parsePlan(planToJson(p)) == p
 
 QString schemeName(Scheme s); // "positions" | "continuous" | "static"
 QString orderName(Order o);   // "forward" | "forward-back"

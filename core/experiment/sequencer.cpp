@@ -2,6 +2,8 @@
 
 #include <QDateTime>
 
+#include <utility>
+
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -121,7 +123,15 @@ void Sequencer::setState(State s) {
     emit stateChanged(s, previous);
 }
 
+void Sequencer::flushOut() {
+    if (m_out.isEmpty())
+        return;
+    const QVector<Sample> batch = std::exchange(m_out, {});
+    emit samplesReady(batch);
+}
+
 void Sequencer::raise(const QString& kind, const QString& message, int position) {
+    flushOut(); // the stream stays in order: the samples before an event are out before it
     Event e;
     e.t_s = m_lastT;
     e.host_ms = QDateTime::currentMSecsSinceEpoch();
@@ -244,10 +254,22 @@ bool Sequencer::settleSteady() const {
 }
 
 void Sequencer::markAndRoute(Sample& s) {
-    if (std::isfinite(m_lastT) && s.t_s > m_lastT)
-        m_dt = s.t_s - m_lastT;
+    // A jump of more than 5 intervals (and 50 ms) is a hole in the stream, not a new rate: see
+    // repeatAfterGap.
+    bool gap = false;
+    if (std::isfinite(m_lastT) && s.t_s > m_lastT) {
+        const double step = s.t_s - m_lastT;
+        gap = m_dt > 0.0 && step > 5.0 * m_dt && step > 0.05;
+        if (!gap)
+            m_dt = step;
+    }
+    const double gapFrom = m_lastT;
     const double lastDt = m_dt;
     m_lastT = s.t_s;
+    if (gap && (m_state == State::Settling || m_state == State::Dwelling))
+        repeatAfterGap(QStringLiteral("gyro data gap of %1 s after t = %2 s")
+                           .arg(s.t_s - gapFrom, 0, 'f', 3)
+                           .arg(gapFrom, 0, 'f', 3));
     if (!m_haveFirst) {
         m_firstT = s.t_s;
         m_haveFirst = true;
@@ -267,13 +289,9 @@ void Sequencer::markAndRoute(Sample& s) {
         s.table_deg = wrap360(m_rotateStartDeg + m_plan.rate_dps * (s.t_s - m_rotateStartT));
     const double inPhase = s.t_s - m_phaseStartT;
 
+    // Mark first, hand the sample to the output, then act on it: a transition's events follow the sample
+    // that caused it (raise() flushes the output first).
     switch (m_state) {
-    case State::WarmUp:
-        if (phaseOver(s.t_s, m_phaseStartT, m_plan.warmup_s, lastDt)) {
-            raise(QStringLiteral("info"), QStringLiteral("warm-up done"));
-            beginStep(0);
-        }
-        break;
     case State::Moving:
         s.phase = Phase::Move;
         s.position = m_step;
@@ -281,6 +299,27 @@ void Sequencer::markAndRoute(Sample& s) {
     case State::Settling:
         s.phase = Phase::Settle;
         s.position = m_step;
+        break;
+    case State::Dwelling:
+        s.phase = Phase::Dwell;
+        s.position = m_step;
+        if (!std::isfinite(s.table_deg) && m_plan.scheme == Scheme::Positions) // a driver that never said
+            s.table_deg = m_steps[static_cast<size_t>(m_step)].table_deg;
+        m_data.push_back(s);
+        break;
+    default:
+        break;
+    }
+    m_out.append(s);
+
+    switch (m_state) {
+    case State::WarmUp:
+        if (phaseOver(s.t_s, m_phaseStartT, m_plan.warmup_s, lastDt)) {
+            raise(QStringLiteral("info"), QStringLiteral("warm-up done"));
+            beginStep(0);
+        }
+        break;
+    case State::Settling:
         if (m_plan.settle_detect)
             m_settleRates.push_back(s.rate_dps);
         if (phaseOver(s.t_s, m_phaseStartT, m_plan.settle_s, lastDt) ||
@@ -291,11 +330,6 @@ void Sequencer::markAndRoute(Sample& s) {
         break;
     case State::Dwelling: {
         const double length = m_plan.scheme == Scheme::Positions ? m_plan.dwell_s : planDataTimeS(m_plan);
-        s.phase = Phase::Dwell;
-        s.position = m_step;
-        if (!std::isfinite(s.table_deg) && m_plan.scheme == Scheme::Positions) // a driver that never said
-            s.table_deg = m_steps[static_cast<size_t>(m_step)].table_deg;
-        m_data.push_back(s);
         if (m_plan.scheme == Scheme::Continuous &&
             s.t_s - m_lastLiveEstimateT >= std::max(1.0, length / 100.0)) {
             m_lastLiveEstimateT = s.t_s;
@@ -313,19 +347,16 @@ void Sequencer::markAndRoute(Sample& s) {
 void Sequencer::addSamples(const QVector<Sample>& raw) {
     if (m_state == State::Idle || m_state == State::Connecting || isFinished() || raw.isEmpty())
         return;
-    QVector<Sample> out;
-    out.reserve(raw.size());
+    m_out.reserve(raw.size());
     for (const Sample& r : raw) {
         if (isFinished())
             break;
         if (std::isfinite(m_lastT) && !(r.t_s > m_lastT))
             continue; // duplicate or out-of-order reading (a reconnect may resend one): keep time monotonic
         Sample s = r;
-        markAndRoute(s);
-        out.append(s);
+        markAndRoute(s); // appends s to m_out
     }
-    if (!out.isEmpty())
-        emit samplesReady(out);
+    flushOut();
     if (isRunning() && m_lastT - m_lastProgressT >= 1.0) {
         m_lastProgressT = m_lastT;
         emit progress(std::max(m_step, 0), static_cast<int>(m_steps.size()), elapsedS(), remainingS());
@@ -435,6 +466,33 @@ void Sequencer::resumeFromPause() {
         m_data.clear();
     }
     beginStep(m_step);
+}
+
+void Sequencer::repeatAfterGap(const QString& why) {
+    raise(QStringLiteral("fault"), why, m_step);
+    raise(QStringLiteral("recovery"),
+          QStringLiteral("data flows again: repeating position %1/%2").arg(m_step + 1).arg(m_steps.size()),
+          m_step);
+    m_rotating = false;
+    m_rotateStarted = false;
+    if (m_plan.scheme == Scheme::Continuous)
+        m_data.clear();
+    beginStep(m_step);
+}
+
+void Sequencer::dataGap(double t_s, qint64 missedSamples) {
+    if (m_state != State::Settling && m_state != State::Dwelling)
+        return;
+    // The jump check in markAndRoute sees the same hole when the next sample comes; act once.
+    if (std::isfinite(m_lastT) && t_s < m_lastT - 1e-9)
+        return;
+    repeatAfterGap(QStringLiteral("gyro reported %1 missing samples after t = %2 s")
+                       .arg(missedSamples)
+                       .arg(t_s, 0, 'f', 3));
+}
+
+void Sequencer::note(const QString& kind, const QString& message) {
+    raise(kind, message, m_step);
 }
 
 void Sequencer::pause() {

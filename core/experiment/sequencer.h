@@ -69,8 +69,9 @@ public:
     int currentPosition() const { return m_step; } // index into steps(); -1 before the first
     HeadingEstimate lastEstimate() const { return m_estimate; }
     QString finishMessage() const { return m_finishMessage; }
-    double elapsedS() const;   // gyro time since the first recorded sample
-    double remainingS() const; // gyro time the plan still needs (without table travel)
+    double lastTimeS() const { return m_lastT; } // gyro time of the last sample (NaN before any)
+    double elapsedS() const;                     // gyro time since the first recorded sample
+    double remainingS() const;                   // gyro time the plan still needs (without table travel)
     const std::vector<Sample>& dataSamples() const { return m_data; } // every dwell-phase sample so far
     // White-noise extrapolation of the live sigma to the plan's target: T * (sigma / target)^2 - T, from
     // sigma = ARW sqrt(2/T) / A (METHOD.md section 4). NaN without a target or an estimate.
@@ -90,6 +91,11 @@ public slots:
     void resume();
     void abort(const QString& reason = QString());
     void fail(const QString& reason);
+    // A hole in the gyro stream the driver detected (the sequencer also sees jumps in t_s itself): during a
+    // settle or dwell the position is done again, so every dwell is one contiguous stretch of data.
+    void dataGap(double t_s, qint64 missedSamples);
+    // An event from elsewhere (driver warnings), stamped with the experiment clock and the current position.
+    void note(const QString& kind, const QString& message);
 
 signals:
     void stateChanged(northseek::experiment::Sequencer::State state,
@@ -112,6 +118,8 @@ private:
     void beginData();
     void stepDataDone();
     void finishRun();
+    void flushOut();
+    void repeatAfterGap(const QString& why);
     void enterPaused(const QString& why);
     void resumeFromPause();
     void markAndRoute(Sample& s);
@@ -142,6 +150,7 @@ private:
     double m_lastLiveEstimateT = 0.0;
     std::vector<double> m_settleRates; // settle_detect: rates since the settle began
     std::vector<Sample> m_data;
+    QVector<Sample> m_out; // marked samples of the batch being processed, not yet emitted
     int m_positionsDone = 0;
     HeadingEstimate m_estimate;
     QString m_finishMessage;

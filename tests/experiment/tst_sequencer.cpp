@@ -40,7 +40,10 @@ struct Recorder {
     std::vector<Sample> samples;
     std::vector<Event> events;
     std::vector<State> states;
+    size_t samplesAtFinish = 0; // what a recorder closing on finished() has seen
     explicit Recorder(Sequencer& seq) {
+        QObject::connect(&seq, &Sequencer::finished,
+                         [this](State, const QString&) { samplesAtFinish = samples.size(); });
         QObject::connect(&seq, &Sequencer::samplesReady, [this](const QVector<Sample>& b) {
             samples.insert(samples.end(), b.begin(), b.end());
         });
@@ -107,6 +110,7 @@ private slots:
         }
         QVERIFY(rec.count(Phase::Move, 1) > 0); // 90 deg at 30 deg/s takes ~3 s
         QCOMPARE(seq.dataSamples().size(), size_t(1200));
+        QCOMPARE(rec.samplesAtFinish, rec.samples.size()); // the last batch is out before finished()
         QVERIFY(rec.hasEvent("move", "move to 270.000 deg"));
         QVERIFY(rec.hasEvent("position", "position 4/4 at 270.000 deg done: 300 samples"));
         QCOMPARE(seq.remainingS(), 0.0);
@@ -195,6 +199,30 @@ private slots:
         for (const Sample& s : rec.samples)
             QVERIFY2(s.t_s <= lostAt || s.t_s > lostAt + 4.99 || s.phase != Phase::Dwell,
                      qPrintable(QStringLiteral("%1 %2").arg(s.t_s, 0, 'g', 17).arg(lostAt, 0, 'g', 17)));
+    }
+
+    // A hole in the stream that no driver reported (the sequencer sees t_s jump): the position is repeated,
+    // so every dwell is one contiguous stretch.
+    void silentGapRepeatsThePosition() {
+        Sequencer seq(positionsPlan({0, 180}, 3.0, 0.2));
+        Recorder rec(seq);
+        ModelBench bench(benchOptions());
+        double gapAt = -1;
+        QCOMPARE(bench.run(seq,
+                           [&](double t) {
+                               if (gapAt < 0 && seq.state() == State::Dwelling &&
+                                   seq.currentPosition() == 1 && t > 0 &&
+                                   seq.dataSamples().size() > 300 + 100)
+                                   gapAt = t;
+                               return !(gapAt >= 0 && t < gapAt + 2.0);
+                           }),
+                 State::Done);
+        QVERIFY(gapAt > 0);
+        QVERIFY(rec.hasEvent("fault", "gyro data gap of 2."));
+        QVERIFY(rec.hasEvent("recovery", "repeating position 2/2"));
+        const auto n = rec.dwellCount();
+        QCOMPARE(n.at(0), 300L);
+        QVERIFY(n.at(1) > 300 + 90 && n.at(1) < 300 + 200);
     }
 
     void operatorPauseAndResume() {
