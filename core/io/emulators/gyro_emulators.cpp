@@ -196,6 +196,13 @@ QByteArray VectorNavEmulator::handleLine(const QByteArray& raw) {
     return error(4);
 }
 
+QByteArray VectorNavEmulator::ymrLine(const double (&v)[12]) {
+    QByteArray b = "VNYMR";
+    for (int i = 0; i < 12; ++i)
+        b += "," + fmt(i < 3 ? "%+08.3f" : i < 6 ? "%+07.4f" : i < 9 ? "%+07.3f" : "%+09.6f", v[i]);
+    return frame(b);
+}
+
 // VectorNav body frame: x forward (the sensitive axis), y right, z down. The Earth rate in (north, east,
 // down) is omega_e (cos phi, 0, -sin phi); the table turns clockwise from above, i.e. positive about z
 // (down).
@@ -216,11 +223,8 @@ QByteArray VectorNavEmulator::sampleLine(const GyroSampleContext& s) {
             fmt("%+09.6f", gx) + "," + fmt("%+09.6f", gy) + "," + fmt("%+09.6f", gz) + "," +
             fmt("%+05.1f", s.temperature_c) + "," + fmt("%+07.3f", 101.325);
     } else {
-        b = "VNYMR," + fmt("%+08.3f", wrap180(s.azimuth_deg)) + "," + fmt("%+08.3f", 0.0) + "," +
-            fmt("%+08.3f", 0.0) + "," + fmt("%+07.4f", mx) + "," + fmt("%+07.4f", my) + "," +
-            fmt("%+07.4f", bz) + "," + fmt("%+07.3f", 0.0) + "," + fmt("%+07.3f", 0.0) + "," +
-            fmt("%+07.3f", -9.80665) + "," + fmt("%+09.6f", gx) + "," + fmt("%+09.6f", gy) + "," +
-            fmt("%+09.6f", gz);
+        const double v[12] = {wrap180(s.azimuth_deg), 0.0, 0.0, mx, my, bz, 0.0, 0.0, -9.80665, gx, gy, gz};
+        return ymrLine(v);
     }
     return frame(b);
 }

@@ -56,6 +56,9 @@ public:
     QByteArray sampleLine(const GyroSampleContext& s) override;
 
     static QByteArray frame(const QByteArray& body, bool crc16 = false); // "$" body "*" checksum "\r\n"
+    // yaw pitch roll (deg), mag x y z (gauss), accel x y z (m/s^2), gyro x y z (rad/s), in the device's
+    // widths.
+    static QByteArray ymrLine(const double (&v)[12]);
 
 private:
     QByteArray handleLine(const QByteArray& line);

@@ -335,15 +335,16 @@ struct SimulatedBench::Impl {
                 table->advance(tn - t);
                 t = tn;
             }
+            // A sample due now goes out before faults due now act (a rate change starts after it).
+            if (ns <= t) {
+                emitSample();
+                ++rateK;
+            }
             applyFaults();
             if (tableEmu && tablePty.isOpen())
                 tablePty.out += tableEmu->poll();
             else if (tableEmu)
                 tableEmu->poll();
-            if (ns <= t) {
-                emitSample();
-                ++rateK;
-            }
             if (t >= target && nextSampleTime() > t)
                 return true;
             if (gyroPty.out.size() > highWater)

@@ -1,0 +1,794 @@
+// The simulated bench over real pseudo-terminals (issue #5): PROTOCOLS.md vectors byte for byte, a client
+// moving the table and reading dwell means, accelerated vs real-time runs, faults, sensor files, and
+// northseek-sim.
+#include "core/io/codecs/checksums.h"
+#include "core/io/emulators/gyro_emulators.h"
+#include "core/io/emulators/simulated_bench.h"
+#include "core/math/noise/gyro_model.h"
+#include "core/math/units.h"
+
+#include <QElapsedTimer>
+#include <QFileInfo>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <cmath>
+#include <functional>
+#include <map>
+#include <mutex>
+
+#include <cerrno>
+#include <fcntl.h>
+#include <poll.h>
+#include <termios.h>
+#include <unistd.h>
+
+using namespace northseek;
+using namespace northseek::emulators;
+
+namespace {
+
+// A host on the other end of a pty, as a terminal program would be: raw mode, plain read/write.
+class PtyClient {
+public:
+    explicit PtyClient(const QString& path) { open(path); }
+    ~PtyClient() { close(); }
+    bool open(const QString& path) {
+        close();
+        fd_ = ::open(QFile::encodeName(path).constData(), O_RDWR | O_NOCTTY | O_NONBLOCK);
+        if (fd_ < 0)
+            return false;
+        termios t{};
+        ::tcgetattr(fd_, &t);
+        ::cfmakeraw(&t);
+        ::tcsetattr(fd_, TCSANOW, &t);
+        hungUp_ = false;
+        buf_.clear();
+        return true;
+    }
+    void close() {
+        if (fd_ >= 0)
+            ::close(fd_);
+        fd_ = -1;
+    }
+    bool isOpen() const { return fd_ >= 0; }
+    bool hungUp() const { return hungUp_; }
+    void send(const QByteArray& b) { QCOMPARE(::write(fd_, b.constData(), b.size()), ssize_t(b.size())); }
+    // Reads whatever arrives within ms.
+    void pump(int ms) {
+        if (fd_ < 0)
+            return;
+        pollfd p{fd_, POLLIN, 0};
+        if (::poll(&p, 1, ms) <= 0)
+            return;
+        char tmp[65536];
+        for (;;) {
+            const ssize_t n = ::read(fd_, tmp, sizeof tmp);
+            if (n > 0) {
+                buf_.append(tmp, int(n));
+                continue;
+            }
+            if (n == 0 || (n < 0 && errno != EAGAIN && errno != EINTR))
+                hungUp_ = true; // EIO: the device end went away
+            break;
+        }
+    }
+    // The next complete line (with its line end), or empty after timeoutMs.
+    QByteArray line(int timeoutMs = 2000) {
+        QElapsedTimer t;
+        t.start();
+        for (;;) {
+            const int nl = buf_.indexOf('\n');
+            if (nl >= 0) {
+                const QByteArray l = buf_.left(nl + 1);
+                buf_.remove(0, nl + 1);
+                return l;
+            }
+            if (t.elapsed() > timeoutMs || hungUp_)
+                return {};
+            pump(20);
+        }
+    }
+    QByteArray& buffer() { return buf_; }
+
+private:
+    int fd_ = -1;
+    QByteArray buf_;
+    bool hungUp_ = false;
+};
+
+QByteArray zaberCmd(const QByteArray& body) {
+    return "/" + body + ":" +
+           QByteArray::fromStdString(codecs::hex(codecs::zaberLrc(body.toStdString()), 2)) + "\n";
+}
+
+// The next reply line ('@'), skipping alerts and info lines.
+QByteArray zaberAsk(PtyClient& c, const QByteArray& command) {
+    c.send(command);
+    for (int i = 0; i < 20; ++i) {
+        const QByteArray l = c.line();
+        if (l.isEmpty() || l.startsWith('@'))
+            return l;
+    }
+    return {};
+}
+
+bool zaberWaitIdle(PtyClient& c, int timeoutMs = 10000, const std::function<void()>& meanwhile = {}) {
+    QElapsedTimer t;
+    t.start();
+    while (t.elapsed() < timeoutMs) {
+        if (zaberAsk(c, "/1\n").contains(" IDLE "))
+            return true;
+        if (meanwhile)
+            meanwhile();
+        QTest::qWait(10);
+    }
+    return false;
+}
+
+struct GyrLine {
+    bool valid = false;
+    double t_s = 0.0, rate = 0.0, temp = 0.0;
+};
+
+GyrLine parseGyr(const QByteArray& raw) {
+    GyrLine g;
+    const QByteArray l = raw.trimmed();
+    const int star = l.lastIndexOf('*');
+    if (!l.startsWith("$GYR,") || star < 0)
+        return g;
+    const auto cs = codecs::parseHex(l.mid(star + 1).toStdString());
+    if (!cs || *cs != codecs::xor8(l.mid(1, star - 1).toStdString()))
+        return g;
+    const QList<QByteArray> f = l.mid(1, star - 1).split(',');
+    if (f.size() != 5)
+        return g;
+    g.t_s = f[1].toDouble() / 1e6;
+    g.rate = f[2].toDouble();
+    g.temp = f[3].toDouble();
+    g.valid = true;
+    return g;
+}
+
+SimulatedBench::Options baseOptions() {
+    SimulatedBench::Options o;
+    o.accel = 50.0;
+    o.seed = 7;
+    return o;
+}
+
+} // namespace
+
+class TestEmulators : public QObject {
+    Q_OBJECT
+private slots:
+    void zaberVectorsOverPty();
+    void grblOverPty();
+    void vectorNavOverPty();
+    void gyrLinesAndRate();
+    void dwellMeansMatchEarthRate();
+    void acceleratedEqualsRealTime();
+    void faultsLines();
+    void faultHangupAndLinks();
+    void faultStallRejectRate();
+    void badOptions();
+    void sensorFiles();
+    void simExecutable();
+};
+
+void TestEmulators::zaberVectorsOverPty() {
+    auto o = baseOptions();
+    SimulatedBench bench(o);
+    QString err;
+    QVERIFY2(bench.start(&err), qPrintable(err));
+    PtyClient c(bench.turntablePath());
+    QVERIFY(c.isOpen());
+    // PROTOCOLS.md vectors: commands with their LRC, the device's replies byte for byte.
+    QCOMPARE(zaberCmd("1 get pos"), QByteArray("/1 get pos:FD\n"));
+    QCOMPARE(zaberCmd("1 home"), QByteArray("/1 home:06\n"));
+    QCOMPARE(zaberCmd("1 stop"), QByteArray("/1 stop:E9\n"));
+    QCOMPARE(zaberCmd("1 get limit.cycle.dist"), QByteArray("/1 get limit.cycle.dist:10\n"));
+    QCOMPARE(zaberCmd("1 1 move abs 1536000"), QByteArray("/1 1 move abs 1536000:D2\n"));
+    QCOMPARE(zaberCmd("1 1 move vel 16384"), QByteArray("/1 1 move vel 16384:1A\n"));
+    QCOMPARE(codecs::zaberLrc("01 tools echo"), std::uint8_t(0x8F));
+    // Power-up: no reference yet (WR).
+    QCOMPARE(zaberAsk(c, zaberCmd("1 1 get pos")), QByteArray("@01 1 OK IDLE WR 0:3D\r\n"));
+    QCOMPARE(zaberAsk(c, "/1 get pos\n"), QByteArray("@01 0 OK IDLE WR 0\r\n")); // no checksum unless asked
+    QVERIFY(zaberAsk(c, "/1 home:06\n").startsWith("@01 0 OK BUSY WR 0:"));
+    QVERIFY(zaberWaitIdle(c));
+    QCOMPARE(zaberAsk(c, "/1 1 move abs 1536000:D2\n"), QByteArray("@01 1 OK BUSY -- 0:67\r\n"));
+    QVERIFY(zaberWaitIdle(c));
+    QCOMPARE(zaberAsk(c, zaberCmd("1 1 get limit.cycle.dist")),
+             QByteArray("@01 1 OK IDLE -- 1536000:5D\r\n"));
+    QCOMPARE(zaberAsk(c, zaberCmd("1 frobnicate")), QByteArray("@01 0 RJ IDLE -- BADCOMMAND:F5\r\n"));
+    // Rejections and addressing.
+    QCOMPARE(zaberAsk(c, "/1 get pos:00\n"),
+             QByteArray("@01 0 RJ IDLE -- BADDATA:") +
+                 QByteArray::fromStdString(codecs::hex(codecs::zaberLrc("01 0 RJ IDLE -- BADDATA"), 2)) +
+                 "\r\n");
+    QCOMPARE(zaberAsk(c, "/1 2 get pos\n"), QByteArray("@01 2 RJ IDLE -- BADAXIS\r\n"));
+    QCOMPARE(zaberAsk(c, "/1 move abs 99999999\n"), QByteArray("@01 0 RJ IDLE -- BADDATA\r\n"));
+    QCOMPARE(zaberAsk(c, "/1 move abs 12.5\n"), QByteArray("@01 0 RJ IDLE -- BADDATA\r\n"));
+    QCOMPARE(zaberAsk(c, "/1 1 12 get pos\n"), QByteArray("@01 1 12 OK IDLE -- 0\r\n"));
+    QCOMPARE(zaberAsk(c, "/1 tools echo hello\n"), QByteArray("@01 0 OK IDLE -- hello\r\n"));
+    c.send("/2 get pos\n"); // another device's command: silence
+    c.pump(200);
+    QVERIFY(c.buffer().isEmpty());
+    QCOMPARE(zaberAsk(c, "/get pos\n"), QByteArray("@01 0 OK IDLE -- 0\r\n")); // all devices
+    // A move of 90 deg, the position read back in microsteps.
+    QCOMPARE(zaberAsk(c, "/1 1 move abs 384000\n"), QByteArray("@01 1 OK BUSY -- 0\r\n"));
+    QVERIFY(zaberWaitIdle(c));
+    QCOMPARE(zaberAsk(c, "/1 get pos\n"), QByteArray("@01 0 OK IDLE -- 384000\r\n"));
+    // Velocity mode, stop: notice NI (move interrupted), cleared by `warnings clear`.
+    QVERIFY(zaberAsk(c, "/1 1 move vel 16384:1A\n").startsWith("@01 1 OK BUSY -- 0:"));
+    QTest::qWait(100);
+    QVERIFY(zaberAsk(c, "/1 stop\n").startsWith("@01 0 OK BUSY"));
+    QVERIFY(zaberWaitIdle(c));
+    QCOMPARE(zaberAsk(c, "/1 warnings\n"), QByteArray("@01 0 OK IDLE NI 01 NI\r\n"));
+    QCOMPARE(zaberAsk(c, "/1 warnings clear\n"), QByteArray("@01 0 OK IDLE NI 01 NI\r\n"));
+    QCOMPARE(zaberAsk(c, "/1 warnings\n"), QByteArray("@01 0 OK IDLE -- 00\r\n"));
+    // Alerts: `!01 1 IDLE --` when a move finishes.
+    QCOMPARE(zaberAsk(c, "/1 set comm.alert 1\n"), QByteArray("@01 0 OK IDLE -- 0\r\n"));
+    QCOMPARE(zaberAsk(c, "/1 1 move rel 1000\n"), QByteArray("@01 1 OK BUSY -- 0\r\n"));
+    QCOMPARE(c.line(5000), QByteArray("!01 1 IDLE --\r\n"));
+    // comm.checksum 1: every reply carries its LRC.
+    QCOMPARE(zaberAsk(c, "/1 set comm.checksum 1\n").right(5).left(1), QByteArray(":"));
+    const QByteArray r = zaberAsk(c, "/1 get limit.cycle.dist\n");
+    QCOMPARE(r, QByteArray("@01 0 OK IDLE -- 1536000:") +
+                    QByteArray::fromStdString(codecs::hex(codecs::zaberLrc("01 0 OK IDLE -- 1536000"), 2)) +
+                    "\r\n");
+    bench.stop();
+}
+
+void TestEmulators::grblOverPty() {
+    auto o = baseOptions();
+    o.turntableProtocol = QStringLiteral("grbl");
+    SimulatedBench bench(o);
+    QString err;
+    QVERIFY2(bench.start(&err), qPrintable(err));
+    PtyClient c(bench.turntablePath());
+    QCOMPARE(c.line(), QByteArray("\r\n"));
+    QCOMPARE(c.line(), QByteArray("Grbl 1.1h ['$' for help]\r\n"));
+    c.send("?");
+    QCOMPARE(c.line(), QByteArray("<Idle|MPos:0.000,0.000,0.000|FS:0,0>\r\n"));
+    c.send("G90 G0 X90\n");
+    QCOMPARE(c.line(), QByteArray("ok\r\n"));
+    c.send("?");
+    QVERIFY(c.line().startsWith("<Run|MPos:"));
+    QByteArray status;
+    for (int i = 0; i < 200 && !status.startsWith("<Idle"); ++i) {
+        QTest::qWait(20);
+        c.send("?");
+        status = c.line();
+    }
+    QCOMPARE(status, QByteArray("<Idle|MPos:90.000,0.000,0.000|FS:0,0>\r\n")); // the PROTOCOLS.md vector
+    c.send("G91 G0 X-10\n");
+    QCOMPARE(c.line(), QByteArray("ok\r\n"));
+    c.send("G5\n");
+    QCOMPARE(c.line(), QByteArray("error:20\r\n"));
+    c.send("$Q\n");
+    QCOMPARE(c.line(), QByteArray("error:3\r\n"));
+    c.send("G0 Xabc\n");
+    QCOMPARE(c.line(), QByteArray("error:2\r\n"));
+    c.send("\n");
+    QCOMPARE(c.line(), QByteArray("ok\r\n"));
+    c.send("$I\n");
+    QCOMPARE(c.line(), QByteArray("[VER:1.1h.20190825:]\r\n"));
+    QCOMPARE(c.line(), QByteArray("[OPT:V,15,128]\r\n"));
+    QCOMPARE(c.line(), QByteArray("ok\r\n"));
+    // Jog at 600 deg/min = 10 deg/s, then jog cancel (0x85).
+    QTest::qWait(300);
+    c.send("$J=G91 X100000 F600\n");
+    QCOMPARE(c.line(), QByteArray("ok\r\n"));
+    QTest::qWait(100);
+    c.send("?");
+    QVERIFY(c.line().startsWith("<Jog|MPos:"));
+    QTest::qWait(100);
+    c.send("?");
+    QVERIFY(c.line().contains("|FS:600,0>"));
+    c.send(QByteArray(1, char(0x85)));
+    status.clear();
+    for (int i = 0; i < 100 && !status.startsWith("<Idle"); ++i) {
+        QTest::qWait(20);
+        c.send("?");
+        status = c.line();
+    }
+    QVERIFY(status.startsWith("<Idle"));
+    // Homing answers ok when done, at MPos 0.
+    c.send("$H\n");
+    QCOMPARE(c.line(8000), QByteArray("ok\r\n"));
+    c.send("?");
+    QCOMPARE(c.line(), QByteArray("<Idle|MPos:0.000,0.000,0.000|FS:0,0>\r\n"));
+    // Feed hold and resume, soft reset while moving: ALARM:3, then G-code is locked until $X.
+    c.send("G90 G1 X45 F300\n");
+    QCOMPARE(c.line(), QByteArray("ok\r\n"));
+    QTest::qWait(100);
+    c.send("!");
+    QTest::qWait(200);
+    c.send("?");
+    QVERIFY(c.line().startsWith("<Hold:"));
+    c.send("~");
+    QTest::qWait(50);
+    c.send("?");
+    QVERIFY(c.line().startsWith("<Run"));
+    c.send(QByteArray(1, char(0x18)));
+    QCOMPARE(c.line(), QByteArray("ALARM:3\r\n"));
+    QCOMPARE(c.line(), QByteArray("\r\n"));
+    QCOMPARE(c.line(), QByteArray("Grbl 1.1h ['$' for help]\r\n"));
+    QCOMPARE(c.line(), QByteArray("[MSG:'$H'|'$X' to unlock]\r\n"));
+    c.send("G0 X10\n");
+    QCOMPARE(c.line(), QByteArray("error:9\r\n"));
+    c.send("$X\n");
+    QCOMPARE(c.line(), QByteArray("[MSG:Caution: Unlocked]\r\n"));
+    QCOMPARE(c.line(), QByteArray("ok\r\n"));
+    bench.stop();
+}
+
+void TestEmulators::vectorNavOverPty() {
+    // The formatter reproduces the PROTOCOLS.md $VNYMR vector byte for byte.
+    const double v[12] = {6.38,  0.023, -1.953, 1.064,     -0.2531,  3.0614,
+                          0.005, 0.344, -9.758, -0.001222, -0.00045, -0.001218};
+    QCOMPARE(
+        VectorNavEmulator::ymrLine(v),
+        QByteArray(
+            "$VNYMR,+006.380,+000.023,-001.953,+1.0640,-0.2531,+3.0614,+00.005,+00.344,-09.758,-0.001222,"
+            "-0.000450,-0.001218*67\r\n"));
+    auto o = baseOptions();
+    o.gyroProtocol = QStringLiteral("vectornav");
+    o.accel = 10.0;
+    o.heading_deg = 45.0;
+    SimulatedBench bench(o);
+    QString err;
+    QVERIFY2(bench.start(&err), qPrintable(err));
+    PtyClient c(bench.gyroPath());
+    // Streams $VNYMR from power-up at 40 Hz (of simulated time).
+    int ymr = 0;
+    QElapsedTimer wall;
+    wall.start();
+    const double t0 = bench.simulatedTimeS();
+    while (ymr < 200) {
+        const QByteArray l = c.line();
+        QVERIFY(!l.isEmpty());
+        if (l.startsWith("$VNYMR,")) {
+            ++ymr;
+            QVERIFY(
+                QRegularExpression(
+                    QStringLiteral(
+                        "^\\$VNYMR(,[+-]\\d{3}\\.\\d{3}){3}(,[+-]\\d\\.\\d{4}){3}(,[+-]\\d{2}\\.\\d{3}){3}"
+                        "(,[+-]\\d\\.\\d{6}){3}\\*[0-9A-F]{2}\\r\\n$"))
+                    .match(QString::fromLatin1(l))
+                    .hasMatch());
+            const int star = l.lastIndexOf('*');
+            QCOMPARE(l.mid(star + 1, 2), QByteArray::fromStdString(
+                                             codecs::hex(codecs::xor8(l.mid(1, star - 1).toStdString()), 2)));
+            QVERIFY(l.startsWith("$VNYMR,+045.000,")); // yaw = azimuth of the X axis
+        }
+    }
+    const double elapsedSim = bench.simulatedTimeS() - t0;
+    QVERIFY2(std::fabs(elapsedSim * 40.0 - 200.0) < 40.0, qPrintable(QString::number(elapsedSim))); // 40 Hz
+    auto ask = [&](const QByteArray& cmd, const QByteArray& prefix) {
+        c.send(cmd);
+        for (int i = 0; i < 400; ++i) {
+            const QByteArray l = c.line();
+            if (l.isEmpty() || l.startsWith(prefix))
+                return l;
+        }
+        return QByteArray();
+    };
+    QCOMPARE(ask("$VNWRG,06,14*59\r\n", "$VNWRG"), QByteArray("$VNWRG,06,14*59\r\n"));
+    QCOMPARE(ask("$VNWRG,07,40*59\r\n", "$VNWRG"), QByteArray("$VNWRG,07,40*59\r\n"));
+    QCOMPARE(ask("$VNRRG,01*00\r\n", "$VNERR"), QByteArray("$VNERR,03*72\r\n"));
+    QCOMPARE(ask("$VNRRG,01*72\r\n", "$VNRRG"), VectorNavEmulator::frame("VNRRG,01,VN-100T-CR"));
+    QCOMPARE(ask("$VNRRG,01*E15F\r\n", "$VNRRG"), VectorNavEmulator::frame("VNRRG,01,VN-100T-CR", true));
+    QCOMPARE(ask("$VNRRG,07*XX\r\n", "$VNRRG"), VectorNavEmulator::frame("VNRRG,07,40"));
+    QCOMPARE(ask("$VNRRG,99*XX\r\n", "$VNERR"), VectorNavEmulator::frame("VNERR,08"));
+    QCOMPARE(ask("$VNWRG,07,33*XX\r\n", "$VNERR"), VectorNavEmulator::frame("VNERR,07"));
+    QCOMPARE(ask("$VNFOO*XX\r\n", "$VNERR"), VectorNavEmulator::frame("VNERR,04"));
+    QCOMPARE(ask("$VNASY,0*4F\r\n", "$VNASY"), QByteArray("$VNASY,0*4F\r\n"));
+    c.pump(100);
+    c.buffer().clear();
+    c.pump(300); // 300 ms wall = 3 s simulated: paused, nothing
+    QVERIFY2(!c.buffer().contains("$VNYMR"), c.buffer().left(80).constData());
+    QCOMPARE(ask("$VNASY,1*XX\r\n", "$VNASY"), VectorNavEmulator::frame("VNASY,1"));
+    QVERIFY(ask("", "$VNYMR").startsWith("$VNYMR"));
+    bench.stop();
+}
+
+void TestEmulators::gyrLinesAndRate() {
+    for (double hz : {100.0, 200.0}) {
+        auto o = baseOptions();
+        o.rateHz = hz == 100.0 ? 0.0 : hz; // default: the sensor's 100 Hz
+        SimulatedBench bench(o);
+        QString err;
+        QVERIFY2(bench.start(&err), qPrintable(err));
+        PtyClient c(bench.gyroPath());
+        GyrLine prev;
+        for (int i = 0; i < 300; ++i) {
+            const GyrLine g = parseGyr(c.line());
+            QVERIFY(g.valid);
+            if (prev.valid)
+                QVERIFY(std::fabs((g.t_s - prev.t_s) - 1.0 / hz) < 1e-6);
+            QCOMPARE(g.temp, 25.0);
+            prev = g;
+        }
+        bench.stop();
+    }
+}
+
+void TestEmulators::dwellMeansMatchEarthRate() {
+    // A client over the ptys runs a four-position scheme; each dwell mean matches A cos(psi + theta) + bias
+    // within its standard error (white noise), and the stream is exactly what the model produced.
+    auto o = baseOptions();
+    o.accel = 25.0;
+    o.heading_deg = 30.0;
+    o.latitude_deg = 29.5;
+    o.sensor = *sensorPreset("fog");
+    o.sensor.bias_dps = 0.002;
+    std::mutex m;
+    std::map<qint64, BenchSample> truth;
+    o.onSample = [&](const BenchSample& s) {
+        std::lock_guard<std::mutex> lock(m);
+        truth[std::llround(s.t_s * 1e6)] = s;
+    };
+    SimulatedBench bench(o);
+    QString err;
+    QVERIFY2(bench.start(&err), qPrintable(err));
+    PtyClient table(bench.turntablePath()), gyro(bench.gyroPath());
+    std::vector<GyrLine> samples;
+    auto drain = [&] {
+        gyro.pump(0);
+        for (int nl; (nl = gyro.buffer().indexOf('\n')) >= 0;) {
+            const GyrLine g = parseGyr(gyro.buffer().left(nl + 1));
+            gyro.buffer().remove(0, nl + 1);
+            QVERIFY(g.valid);
+            samples.push_back(g);
+        }
+    };
+    const double A = units::earthRateDegPerS * std::cos(units::degToRad(29.5));
+    const double sigmaWhite = whiteNoiseSigmaDegPerS(o.sensor.noise, 0.01);
+    QVERIFY(zaberAsk(table, "/1 home\n").contains("OK"));
+    QVERIFY(zaberWaitIdle(table, 10000, drain));
+    for (int k = 0; k < 4; ++k) {
+        const double theta = 90.0 * k;
+        QVERIFY(zaberAsk(table, "/1 move abs " + QByteArray::number(384000 * k) + "\n").contains("OK"));
+        QVERIFY(zaberWaitIdle(table, 10000, drain));
+        drain();
+        const double tIdle = samples.back().t_s; // the device was idle no earlier than this
+        const double from = tIdle + 3.0, to = from + 20.0;
+        while (samples.back().t_s < to + 0.5) {
+            gyro.pump(20);
+            drain();
+        }
+        double sum = 0.0, truthSum = 0.0;
+        int n = 0;
+        for (const GyrLine& g : samples)
+            if (g.t_s >= from && g.t_s < to) {
+                std::lock_guard<std::mutex> lock(m);
+                const auto it = truth.find(std::llround(g.t_s * 1e6));
+                QVERIFY(it != truth.end());
+                QVERIFY(std::fabs(it->second.rate_dps - g.rate) <= 5e-7); // the line is the model's sample
+                QVERIFY(std::fabs(it->second.table_encoder_deg - theta) < 1e-9);
+                sum += g.rate;
+                truthSum += it->second.earth_dps + it->second.bias_dps;
+                ++n;
+            }
+        QCOMPARE(n, 2000);
+        const double mean = sum / n, se = sigmaWhite / std::sqrt(double(n));
+        const double expected = A * std::cos(units::degToRad(30.0 + theta)) + 0.002;
+        qInfo("theta %3.0f: mean %.6f  A cos + b %.6f  (truth %.6f, se %.1e)", theta, mean, expected,
+              truthSum / n, se);
+        QVERIFY(std::fabs(mean - truthSum / n) < 4.0 * se);
+        // Against the closed form, the fog's bias instability (sd ~3e-5 deg/s) adds to the white-noise error.
+        QVERIFY(std::fabs(mean - expected) < 4.0 * se + 1.5e-4);
+    }
+    bench.stop();
+}
+
+void TestEmulators::acceleratedEqualsRealTime() {
+    // The same seed at accel 1 (3 s of wall time) and accel 40: the same lines, and the lines the model gives
+    // in-process.
+    auto collect = [](double accel) {
+        auto o = baseOptions();
+        o.accel = accel;
+        o.seed = 99;
+        SimulatedBench bench(o);
+        QString err;
+        bench.start(&err);
+        PtyClient c(bench.gyroPath());
+        QList<QByteArray> lines;
+        while (lines.size() < 301) {
+            const QByteArray l = c.line(3000);
+            if (l.isEmpty())
+                break;
+            lines << l;
+        }
+        bench.stop();
+        return lines;
+    };
+    QElapsedTimer t;
+    t.start();
+    const auto real = collect(1.0);
+    QVERIFY(t.elapsed() > 2500);
+    const auto fast = collect(40.0);
+    QCOMPARE(real.size(), 301);
+    QCOMPARE(fast, real);
+    auto o = baseOptions();
+    noise::GyroModel g(o.sensor, o.heading_deg, o.latitude_deg, 99);
+    for (int i = 0; i < 301; ++i) {
+        const double ts = i / 100.0;
+        QCOMPARE(real[i], GyrEmulator::formatLine(ts, g.rateAt(ts, 0.0, 0.0), g.temperatureC(ts)));
+    }
+}
+
+void TestEmulators::faultsLines() {
+    for (const char* spec : {"gyro-drop-lines=0.2", "gyro-corrupt-lines=0.2", "gyro-garbage=0.2"}) {
+        auto o = baseOptions();
+        o.faults = {QString::fromLatin1(spec)};
+        SimulatedBench bench(o);
+        QString err;
+        QVERIFY2(bench.start(&err), qPrintable(err));
+        PtyClient c(bench.gyroPath());
+        int valid = 0, invalid = 0, gaps = 0;
+        double last = -1.0;
+        while (valid + invalid < 2000) {
+            const QByteArray l = c.line();
+            QVERIFY(!l.isEmpty());
+            const GyrLine g = parseGyr(l);
+            if (!g.valid) {
+                ++invalid;
+                continue;
+            }
+            if (last >= 0.0)
+                gaps += std::lround((g.t_s - last) * 100.0) - 1;
+            last = g.t_s;
+            ++valid;
+        }
+        // Binomial, p = 0.2 of 2000: sd 18, so +-80 is > 4 sigma.
+        const QByteArray s(spec);
+        if (s.contains("drop")) {
+            QVERIFY2(std::abs(gaps - 500) < 100, qPrintable(QString::number(gaps))); // 2000 kept of ~2500
+            QCOMPARE(invalid, 0);
+        } else if (s.contains("corrupt")) {
+            // Each corrupted line fails its checksum (one flipped bit) and leaves one gap in the valid
+            // stream.
+            QVERIFY2(std::abs(invalid - 400) < 80, qPrintable(QString::number(invalid)));
+            QVERIFY(std::abs(gaps - invalid) <= 1); // the last line read may be a damaged one
+        } else {
+            // Garbage before a line breaks that line (and may itself contain line ends): gaps ~ 20 % of
+            // lines.
+            QVERIFY2(std::abs(gaps - 500) < 100, qPrintable(QString::number(gaps)));
+            QVERIFY(invalid >= gaps);
+        }
+        bench.stop();
+    }
+}
+
+void TestEmulators::faultHangupAndLinks() {
+    QTemporaryDir dir;
+    auto o = baseOptions();
+    o.accel = 10.0;
+    o.linkDir = dir.path();
+    o.faults = {QStringLiteral("gyro-hangup-at=2,for=1"), QStringLiteral("turntable-hangup-at=1,for=0.5")};
+    SimulatedBench bench(o);
+    QSignalSpy recreated(&bench, &SimulatedBench::portRecreated);
+    QString err;
+    QVERIFY2(bench.start(&err), qPrintable(err));
+    const QString gyroLink = dir.path() + QStringLiteral("/gyro");
+    QCOMPARE(QFileInfo(gyroLink).symLinkTarget(), bench.gyroPath());
+    QCOMPARE(QFileInfo(dir.path() + QStringLiteral("/turntable")).symLinkTarget(), bench.turntablePath());
+    const QString firstGyro = bench.gyroPath();
+    PtyClient c(gyroLink);
+    double last = 0.0;
+    while (!c.hungUp()) {
+        const GyrLine g = parseGyr(c.line(3000));
+        if (!g.valid)
+            break;
+        last = g.t_s;
+    }
+    QVERIFY(c.hungUp());
+    // What was in flight when the port went away is lost, as on a real unplug: up to a few 100 ms here.
+    QVERIFY2(last < 2.0 && last > 1.5, qPrintable(QString::number(last)));
+    QTRY_VERIFY_WITH_TIMEOUT(QFileInfo(gyroLink).symLinkTarget() != firstGyro && QFileInfo::exists(gyroLink),
+                             3000);
+    QVERIFY(c.open(gyroLink));
+    const GyrLine g = parseGyr(c.line());
+    QVERIFY(g.valid);
+    QVERIFY2(g.t_s >= 3.0, qPrintable(QString::number(g.t_s)));
+    QTRY_COMPARE(recreated.count(), 2);
+    bench.stop();
+    QVERIFY(!QFileInfo::exists(gyroLink) && !QFileInfo(gyroLink).isSymLink());
+}
+
+void TestEmulators::faultStallRejectRate() {
+    {
+        auto o = baseOptions();
+        o.faults = {QStringLiteral("turntable-stall-at=1")};
+        SimulatedBench bench(o);
+        QString err;
+        QVERIFY2(bench.start(&err), qPrintable(err));
+        PtyClient c(bench.turntablePath());
+        QVERIFY(zaberAsk(c, "/1 move abs 1536000\n").contains("OK BUSY"));
+        QTest::qWait(400); // 20 s simulated: a 360 deg move takes 13 s, but it stalled at 1 s
+        QVERIFY(zaberAsk(c, "/1\n").contains(" BUSY "));
+        const QByteArray p1 = zaberAsk(c, "/1 get pos\n");
+        QTest::qWait(100);
+        QCOMPARE(zaberAsk(c, "/1 get pos\n"), p1);
+        zaberAsk(c, "/1 stop\n");
+        QVERIFY(zaberWaitIdle(c, 2000));
+    }
+    {
+        auto o = baseOptions();
+        o.faults = {QStringLiteral("turntable-reject-moves=1")};
+        SimulatedBench bench(o);
+        QString err;
+        QVERIFY2(bench.start(&err), qPrintable(err));
+        PtyClient c(bench.turntablePath());
+        QCOMPARE(zaberAsk(c, "/1 move abs 1000\n"), QByteArray("@01 0 RJ IDLE WR AGAIN\r\n"));
+        QCOMPARE(zaberAsk(c, "/1 get pos\n"), QByteArray("@01 0 OK IDLE WR 0\r\n"));
+    }
+    {
+        auto o = baseOptions();
+        o.faults = {QStringLiteral("gyro-rate-hz-at=1,hz=20")};
+        SimulatedBench bench(o);
+        QString err;
+        QVERIFY2(bench.start(&err), qPrintable(err));
+        PtyClient c(bench.gyroPath());
+        GyrLine prev;
+        int after = 0;
+        while (after < 20) {
+            const GyrLine g = parseGyr(c.line());
+            QVERIFY(g.valid);
+            if (prev.valid) {
+                const double want = g.t_s <= 1.0 + 1e-9 ? 0.01 : 0.05;
+                QVERIFY2(std::fabs(g.t_s - prev.t_s - want) < 1e-6, qPrintable(QString::number(g.t_s)));
+                after += g.t_s > 1.0 ? 1 : 0;
+            }
+            prev = g;
+        }
+    }
+}
+
+void TestEmulators::badOptions() {
+    const std::pair<const char*, std::function<void(SimulatedBench::Options&)>> cases[] = {
+        {"unknown turntable protocol", [](auto& o) { o.turntableProtocol = QStringLiteral("apt"); }},
+        {"unknown gyro protocol", [](auto& o) { o.gyroProtocol = QStringLiteral("kvh"); }},
+        {"latitude", [](auto& o) { o.latitude_deg = 95.0; }},
+        {"accel", [](auto& o) { o.accel = 0.0; }},
+        {"bad fault spec 'gyro-drop-lines=2'",
+         [](auto& o) { o.faults = {QStringLiteral("gyro-drop-lines=2")}; }},
+        {"bad fault spec 'bogus'", [](auto& o) { o.faults = {QStringLiteral("bogus")}; }},
+        {"bad fault spec 'gyro-hangup-at=3'",
+         [](auto& o) { o.faults = {QStringLiteral("gyro-hangup-at=3")}; }},
+        {"sensor:", [](auto& o) { o.sensor.rate_hz = -1.0; }},
+    };
+    for (const auto& [want, change] : cases) {
+        auto o = baseOptions();
+        change(o);
+        SimulatedBench bench(o);
+        QString err;
+        QVERIFY(!bench.start(&err));
+        QVERIFY2(err.contains(QLatin1String(want)), qPrintable(err));
+        QVERIFY(!err.contains(QLatin1Char('\n')));
+    }
+    QString err;
+    const auto plan =
+        parseFaults({QStringLiteral("gyro-hangup-at=5,for=2"), QStringLiteral("gyro-rate-hz-at=3,hz=50"),
+                     QStringLiteral("turntable-stall-at=7")},
+                    &err);
+    QVERIFY(plan.has_value());
+    QCOMPARE(plan->gyroHangup.at_s, 5.0);
+    QCOMPARE(plan->gyroHangup.for_s, 2.0);
+    QCOMPARE(plan->gyroRateChanges.size(), 1);
+    QCOMPARE(plan->gyroRateChanges[0].hz, 50.0);
+    QCOMPARE(plan->turntableStallAt_s, 7.0);
+}
+
+void TestEmulators::sensorFiles() {
+    QString err;
+    auto s = sensorSpecFromJson(R"({"preset": "scc1300", "name": "mine", "bias_dps": 0.01,
+        "noise": {"arw_deg_per_sqrt_h": 0.3}, "temperature": {"start_c": 20, "final_c": 30}})",
+                                &err);
+    QVERIFY2(s.has_value(), qPrintable(err));
+    QCOMPARE(s->name, std::string("mine"));
+    QCOMPARE(s->noise.arw_deg_per_sqrt_h, 0.3);
+    QCOMPARE(s->noise.bias_instability_deg_per_h, 1.0); // from the preset
+    QCOMPARE(s->lsb_dps, 0.02);
+    QCOMPARE(s->temperature.final_c, 30.0);
+    // The allan CLI's JSON output works as a sensor file.
+    s = sensorSpecFromJson(
+        R"({"deviation": "oadev", "tau_s": [1], "dev": [0.1], "noise": {"quantization_deg": 0,
+        "arw_deg_per_sqrt_h": 0.2, "bias_instability_deg_per_h": 2, "rrw_deg_per_h_per_sqrt_h": 0,
+        "rate_ramp_deg_per_h2": 0}})",
+        &err);
+    QVERIFY2(s.has_value(), qPrintable(err));
+    QCOMPARE(s->noise.bias_instability_deg_per_h, 2.0);
+    QVERIFY(!sensorSpecFromJson("{\"arw\": 1}", &err));
+    QVERIFY2(err.contains(QLatin1String("unknown key 'arw'")), qPrintable(err));
+    QVERIFY(!sensorSpecFromJson("{\"rate_hz\": \"fast\"}", &err));
+    QVERIFY2(err.contains(QLatin1String("'rate_hz' must be a number")), qPrintable(err));
+    QVERIFY(!sensorSpecFromJson("{\"rate_hz\": -5}", &err));
+    QVERIFY(!sensorSpecFromJson("[1,2", &err));
+    QVERIFY(!sensorSpecFromJsonFile(QStringLiteral("/nonexistent/x.json"), &err));
+    QVERIFY2(err.startsWith(QLatin1String("cannot read sensor file")), qPrintable(err));
+    QVERIFY(resolveSensor(QStringLiteral("fog"), &err).has_value());
+    QVERIFY(!resolveSensor(QStringLiteral("nosuch"), &err));
+    QVERIFY2(err.contains(QLatin1String("scc1300, adis16495, fog")), qPrintable(err));
+    // Every file shipped in resources/sensors loads and matches its preset where it names one.
+    const QDir dir(QStringLiteral(NORTHSEEK_SOURCE_DIR "/resources/sensors"));
+    const auto files = dir.entryList({QStringLiteral("*.json")});
+    QVERIFY(files.size() >= 3);
+    for (const QString& f : files) {
+        const auto spec = sensorSpecFromJsonFile(dir.filePath(f), &err);
+        QVERIFY2(spec.has_value(), qPrintable(err));
+        const auto preset = sensorPreset(QFileInfo(f).baseName().toStdString());
+        if (preset) {
+            QCOMPARE(spec->noise.arw_deg_per_sqrt_h, preset->noise.arw_deg_per_sqrt_h);
+            QCOMPARE(spec->noise.bias_instability_deg_per_h, preset->noise.bias_instability_deg_per_h);
+            QCOMPARE(spec->lsb_dps, preset->lsb_dps);
+        }
+    }
+}
+
+void TestEmulators::simExecutable() {
+    const QString exe = QStringLiteral(NORTHSEEK_BINARY_DIR "/app/northseek-sim");
+    QVERIFY(QFileInfo::exists(exe));
+    QTemporaryDir dir;
+    {
+        QProcess p;
+        p.start(exe,
+                {QStringLiteral("--accel"), QStringLiteral("100"), QStringLiteral("--link"), dir.path(),
+                 QStringLiteral("--heading"), QStringLiteral("90"), QStringLiteral("--sensor"),
+                 QStringLiteral("fog"), QStringLiteral("--seed"), QStringLiteral("3"), QStringLiteral("-v")});
+        QVERIFY(p.waitForReadyRead(5000));
+        const QByteArray first = p.readLine();
+        const QJsonObject info = QJsonDocument::fromJson(first).object();
+        QVERIFY2(info.value(QLatin1String("turntable")).toString().startsWith(QLatin1String("/dev/pts/")),
+                 first.constData());
+        QVERIFY(info.value(QLatin1String("gyro")).toString().startsWith(QLatin1String("/dev/pts/")));
+        QCOMPARE(info.value(QLatin1String("sensor")).toString(), QStringLiteral("fog"));
+        QCOMPARE(QFileInfo(dir.path() + QStringLiteral("/turntable")).symLinkTarget(),
+                 info.value(QLatin1String("turntable")).toString());
+        PtyClient c(dir.path() + QStringLiteral("/turntable"));
+        QCOMPARE(zaberAsk(c, "/1 get pos\n"), QByteArray("@01 0 OK IDLE WR 0\r\n"));
+        PtyClient g(dir.path() + QStringLiteral("/gyro"));
+        QVERIFY(parseGyr(g.line()).valid);
+        p.terminate(); // SIGTERM: clean exit, links removed, and -v logged what it received
+        QVERIFY(p.waitForFinished(5000));
+        QCOMPARE(p.exitStatus(), QProcess::NormalExit);
+        QCOMPARE(p.exitCode(), 0);
+        QVERIFY(p.readAllStandardError().contains("turntable <- /1 get pos"));
+        QVERIFY(!QFileInfo(dir.path() + QStringLiteral("/turntable")).isSymLink());
+    }
+    {
+        QProcess p; // --duration of simulated time, then exit 0
+        QElapsedTimer t;
+        t.start();
+        p.start(exe, {QStringLiteral("--accel"), QStringLiteral("20"), QStringLiteral("--duration"),
+                      QStringLiteral("10"), QStringLiteral("--turntable-protocol"), QStringLiteral("grbl"),
+                      QStringLiteral("--gyro-protocol"), QStringLiteral("vectornav")});
+        QVERIFY(p.waitForFinished(5000));
+        QCOMPARE(p.exitCode(), 0);
+        QVERIFY(t.elapsed() > 400);
+        QVERIFY(QJsonDocument::fromJson(p.readAllStandardOutput())
+                    .object()
+                    .value(QLatin1String("gyro_protocol")) == QStringLiteral("vectornav"));
+    }
+    for (const QStringList& bad :
+         {QStringList{QStringLiteral("--sensor"), QStringLiteral("nosuch")},
+          QStringList{QStringLiteral("--accel"), QStringLiteral("fast")},
+          QStringList{QStringLiteral("--fault"), QStringLiteral("gyro-drop-lines=7")},
+          QStringList{QStringLiteral("--bogus")}}) {
+        QProcess p;
+        p.start(exe, bad);
+        QVERIFY(p.waitForFinished(5000));
+        QVERIFY2(p.exitCode() == 2 || p.exitCode() == 3, qPrintable(bad.join(QLatin1Char(' '))));
+        const QByteArray e = p.readAllStandardError();
+        QVERIFY(e.startsWith("northseek-sim: ") && e.count('\n') == 1);
+    }
+}
+
+QTEST_GUILESS_MAIN(TestEmulators)
+#include "tst_emulators.moc"
