@@ -1,6 +1,9 @@
 # One place for compiler flags, applied per target so third-party headers stay quiet (SYSTEM includes).
 function(northseek_target_warnings target)
-    target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow=local -Wnon-virtual-dtor)
+    target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wnon-virtual-dtor)
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+        target_compile_options(${target} PRIVATE -Wshadow=local) # GCC spelling; clang (make fuzz) rejects it
+    endif()
     if(NORTHSEEK_WERROR)
         target_compile_options(${target} PRIVATE -Werror)
     endif()

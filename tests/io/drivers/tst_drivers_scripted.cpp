@@ -9,6 +9,7 @@
 #include "tests/io/transport/pty_pair.h"
 
 #include <QSignalSpy>
+#include <QTemporaryDir>
 #include <QTimer>
 #include <QtTest>
 #include <functional>
@@ -170,6 +171,77 @@ private slots:
         for (const auto& a : states)
             said = said || a.at(1).toString().contains(QStringLiteral("no reply to 'get limit.cycle.dist'"));
         QVERIFY(said);
+    }
+
+    void zaberReconnectsOnlyToTheSameDevice() {
+        QTemporaryDir dir;
+        const QString link = dir.filePath(QStringLiteral("turntable"));
+        auto zaberPeer = [](PtyPair* pty, QByteArray serial) {
+            auto peer = std::make_unique<ScriptedPeer>(pty);
+            peer->respond = [serial](const QByteArray& line) -> QByteArray {
+                const QByteArray b = zaberBody(line);
+                if (b == "1 get system.serial")
+                    return zaber("01 0 OK IDLE -- " + serial);
+                if (b == "1 get limit.cycle.dist")
+                    return zaber("01 0 OK IDLE -- 1536000");
+                if (b.startsWith("1 get"))
+                    return zaber("01 0 OK IDLE -- 0");
+                return zaber("01 0 RJ IDLE -- BADCOMMAND");
+            };
+            return peer;
+        };
+        auto pty = std::make_unique<PtyPair>();
+        QVERIFY(pty->open());
+        QVERIFY(northseek::testing::pointLink(link, pty->path()));
+        auto peer = zaberPeer(pty.get(), "12345");
+        TurntableSettings ts;
+        ts.reconnectMin_s = 0.05;
+        ts.reconnectMax_s = 0.1;
+        auto table = makeTurntable(QStringLiteral("zaber"), link, ts);
+        QStringList errors;
+        connect(table.get(), &Turntable::error, this, [&](const QString& m) { errors << m; });
+        table->open();
+        QTRY_VERIFY_WITH_TIMEOUT(table->state() == DeviceState::Connected, 3000);
+
+        // Hang-up, then the same stage (same serial) comes back on another pty: reconnected.
+        QElapsedTimer t;
+        t.start();
+        peer.reset();
+        pty = std::make_unique<PtyPair>();
+        QTRY_VERIFY_WITH_TIMEOUT(table->state() == DeviceState::Reconnecting, 1000);
+        QVERIFY(t.elapsed() < 1000);
+        QVERIFY(pty->open());
+        QVERIFY(northseek::testing::pointLink(link, pty->path()));
+        peer = zaberPeer(pty.get(), "12345");
+        QTRY_VERIFY_WITH_TIMEOUT(table->state() == DeviceState::Connected, 3000);
+        QVERIFY(errors.isEmpty());
+
+        // Hang-up, and a different stage appears at the path: refused, Failed, with both identities named.
+        peer.reset();
+        pty = std::make_unique<PtyPair>();
+        QTRY_VERIFY_WITH_TIMEOUT(table->state() == DeviceState::Reconnecting, 1000);
+        QVERIFY(pty->open());
+        QVERIFY(northseek::testing::pointLink(link, pty->path()));
+        peer = zaberPeer(pty.get(), "99999");
+        QTRY_VERIFY_WITH_TIMEOUT(table->state() == DeviceState::Failed, 3000);
+        QCOMPARE(errors.size(), 1);
+        QVERIFY2(errors[0].contains(QStringLiteral("a different device is on")) &&
+                     errors[0].contains(QStringLiteral("s/n 99999")) &&
+                     errors[0].contains(QStringLiteral("expected zaber")) &&
+                     errors[0].contains(QStringLiteral("s/n 12345")),
+                 qPrintable(errors[0]));
+    }
+
+    void portDiscoveryAndBadArguments() {
+        // ptys are never listed; the list itself must not fail (it may be empty on a build machine).
+        for (const PortInfo& p : availablePorts())
+            QVERIFY(!p.path.isEmpty());
+        QString err;
+        QVERIFY(!makeTurntable(QStringLiteral("thorlabs"), QStringLiteral("/dev/ttyUSB0"), {}, &err));
+        QCOMPARE(err, QStringLiteral("unknown turntable protocol \"thorlabs\" (expected zaber|grbl)"));
+        QVERIFY(!makeGyroSource(QStringLiteral("gyr"), QStringLiteral("  "), {}, &err));
+        QCOMPARE(err, QStringLiteral("no gyro port given"));
+        QCOMPARE(gyroProtocols(), QStringList({"gyr", "vectornav", "csv", "murata"}));
     }
 
     void grblErrorsAndAlarmsBecomeSentences() {

@@ -1,0 +1,25 @@
+# tests/fuzz: libFuzzer targets for every decoder (`make fuzz`: clang, -DNORTHSEEK_BUILD_FUZZ=ON). Each runs for
+# NORTHSEEK_FUZZ_SECONDS under the CTest label "fuzz", starting from the seed corpus in corpus/<target>/ (new
+# inputs go to the build tree). Without clang, tst_codec_soak (label soak) drives the same entry points with
+# random mutations instead.
+set(NORTHSEEK_FUZZ_SECONDS 30 CACHE STRING "Seconds each fuzz target runs under ctest")
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(WARNING "NORTHSEEK_BUILD_FUZZ needs clang (libFuzzer); use `make soak` for the randomized codec test")
+    return()
+endif()
+file(GLOB _codec_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/core/io/codecs/*.cpp)
+foreach(target zaber grbl gyr vectornav stream)
+    # The codecs are compiled into each target so libFuzzer's coverage instrumentation sees them.
+    add_executable(fuzz_${target} fuzz_${target}.cpp fuzz_codecs.cpp ${_codec_sources})
+    target_include_directories(fuzz_${target} PRIVATE ${CMAKE_SOURCE_DIR})
+    target_compile_options(fuzz_${target} PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
+    target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+    set_target_properties(fuzz_${target} PROPERTIES AUTOMOC OFF AUTOUIC OFF)
+    northseek_target_warnings(fuzz_${target})
+    file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/corpus_${target})
+    add_test(NAME fuzz_${target}
+             COMMAND fuzz_${target} -max_total_time=${NORTHSEEK_FUZZ_SECONDS} -seed=1 -max_len=512
+                     ${CMAKE_CURRENT_BINARY_DIR}/corpus_${target} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target})
+    math(EXPR _timeout "${NORTHSEEK_FUZZ_SECONDS} * 2 + 60")
+    set_tests_properties(fuzz_${target} PROPERTIES LABELS fuzz TIMEOUT ${_timeout})
+endforeach()

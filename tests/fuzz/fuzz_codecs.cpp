@@ -1,0 +1,155 @@
+#include "tests/fuzz/fuzz_codecs.h"
+
+#include "core/io/codecs/checksums.h"
+#include "core/io/codecs/grbl.h"
+#include "core/io/codecs/gyr.h"
+#include "core/io/codecs/line_framer.h"
+#include "core/io/codecs/vectornav.h"
+#include "core/io/codecs/zaber.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <string_view>
+
+namespace northseek::fuzz {
+
+namespace {
+
+void check(bool ok, const char* what) {
+    if (!ok) {
+        std::fprintf(stderr, "fuzz invariant violated: %s\n", what);
+        std::abort();
+    }
+}
+
+std::string_view view(const std::uint8_t* d, std::size_t n) {
+    return {reinterpret_cast<const char*>(d), n};
+}
+
+template <class T> void checkResult(const codecs::Decoded<T>& r) {
+    // Exactly one of value / error, and every error has a name.
+    check(r.ok() == (r.error == codecs::DecodeError::None), "value xor error");
+    check(codecs::decodeErrorName(r.error)[0] != '?', "named error");
+    (void)r.message();
+}
+
+void zaberLine(std::string_view s) {
+    const auto r = codecs::decodeZaber(s);
+    checkResult(r);
+    if (!r.ok())
+        return;
+    check(r.value->device >= 0 && r.value->device <= 99, "zaber device range");
+    check(r.value->axis >= 0 && r.value->axis <= 9, "zaber axis range");
+    check(r.value->data.size() <= s.size(), "zaber data inside the line");
+    (void)codecs::zaberFlagText(r.value->flag);
+    (void)codecs::zaberRejectText(r.value->data);
+}
+
+void grblLine(std::string_view s) {
+    const auto r = codecs::decodeGrbl(s);
+    checkResult(r);
+    if (!r.ok())
+        return;
+    if (r.value->kind == codecs::GrblKind::Status)
+        check(std::isfinite(codecs::grblPositionDeg(r.value->status)), "grbl finite position");
+    if (r.value->kind == codecs::GrblKind::Error)
+        (void)codecs::grblErrorText(r.value->code);
+    if (r.value->kind == codecs::GrblKind::Alarm)
+        (void)codecs::grblAlarmText(r.value->code);
+}
+
+void gyrLine(std::string_view s) {
+    const auto g = codecs::decodeGyr(s);
+    checkResult(g);
+    if (g.ok()) {
+        for (int i = 0; i < g.value->axes; ++i)
+            check(std::isfinite(g.value->rate_dps[i]), "gyr finite rate");
+        check(std::isfinite(g.value->temp_c), "gyr finite temperature");
+        // Round trip: what we would send decodes to the same frame header.
+        const auto again = codecs::decodeGyr(codecs::encodeGyr(*g.value, 9));
+        check(again.ok(), "gyr re-encode decodes");
+        check(again.value->t_us == g.value->t_us && again.value->axes == g.value->axes &&
+                  again.value->status == g.value->status,
+              "gyr round trip");
+    }
+    const auto c = codecs::decodeCsvGyro(s);
+    checkResult(c);
+    if (c.ok())
+        check(std::isfinite(c.value->t_s) && std::isfinite(c.value->rate_dps), "csv finite");
+    const auto m = codecs::decodeMurata(s);
+    checkResult(m);
+}
+
+void vnLine(std::string_view s) {
+    const auto r = codecs::decodeVn(s);
+    checkResult(r);
+    if (!r.ok())
+        return;
+    check(r.value->type.size() == 5, "vn type width");
+    check(r.value->fields.size() <= 64, "vn field bound");
+    // Round trip with the same checksum kind.
+    std::string body = r.value->type;
+    for (const auto& f : r.value->fields)
+        body += "," + f;
+    if (body.find('*') == std::string::npos && body.find('$') == std::string::npos) {
+        const auto again = codecs::decodeVn(codecs::encodeVn(body, r.value->checksum));
+        if (codecs::trim(body).size() == body.size()) {
+            check(again.ok(), "vn re-encode decodes");
+            check(again.value->fields == r.value->fields, "vn round trip");
+        }
+    }
+    const auto y = codecs::parseVnYmr(*r.value);
+    checkResult(y);
+    if (y.ok())
+        for (double g : y.value->gyro_rps)
+            check(std::isfinite(g), "ymr finite");
+    checkResult(codecs::parseVnImu(*r.value));
+}
+
+} // namespace
+
+void zaber(const std::uint8_t* data, std::size_t size) {
+    zaberLine(view(data, size));
+}
+void grbl(const std::uint8_t* data, std::size_t size) {
+    grblLine(view(data, size));
+}
+void gyr(const std::uint8_t* data, std::size_t size) {
+    gyrLine(view(data, size));
+}
+void vectornav(const std::uint8_t* data, std::size_t size) {
+    vnLine(view(data, size));
+}
+
+void stream(const std::uint8_t* data, std::size_t size) {
+    // The first byte picks the read-chunk size, so framing is exercised across arbitrary read boundaries.
+    if (size == 0)
+        return;
+    const std::size_t chunk = 1 + data[0] % 64;
+    const std::string_view bytes = view(data + 1, size - 1);
+    codecs::LineFramer framer(128);
+    codecs::FrameCounters counters;
+    std::uint64_t lines = 0;
+    for (std::size_t pos = 0; pos < bytes.size(); pos += chunk) {
+        framer.feed(bytes.substr(pos, chunk), [&](std::string_view line) {
+            ++lines;
+            check(!line.empty() && line.size() <= 128, "framer line bounds");
+            check(line.find('\n') == std::string_view::npos && line.find('\r') == std::string_view::npos,
+                  "framer strips terminators");
+            counters.droppedBytes += codecs::forEachSentence(line, [&](std::string_view s) {
+                check(!s.empty() && s.front() == '$', "sentence starts with $");
+                const auto g = codecs::decodeGyr(s);
+                counters.count(g);
+                vnLine(s);
+            });
+            zaberLine(line);
+            grblLine(line);
+        });
+        check(framer.pending() <= 128, "framer memory bound");
+    }
+    check(counters.good + counters.bad + counters.ignored <= lines * 64 + bytes.size(), "counter sanity");
+}
+
+} // namespace northseek::fuzz

@@ -1,0 +1,7 @@
+// libFuzzer target: the zaber decoder(s). Build with `make fuzz` (clang, -DNORTHSEEK_BUILD_FUZZ=ON).
+#include "tests/fuzz/fuzz_codecs.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    northseek::fuzz::zaber(data, size);
+    return 0;
+}
