@@ -17,6 +17,10 @@
 #include <optional>
 #include <thread>
 
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
+
 namespace northseek::recording {
 
 namespace {
@@ -150,6 +154,37 @@ struct Chunk {
     std::string error;
 };
 
+// Large buffers: ask for transparent huge pages so that first touch costs ~70 faults instead of ~35,000 for
+// the 140 MB Sample array of a 7-hour log (a third of the parse time otherwise). A hint only; harmless where
+// absent.
+void adviseHugePages(void* p, std::size_t bytes) {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    constexpr std::uintptr_t huge = 2u << 20;
+    const std::uintptr_t b = (reinterpret_cast<std::uintptr_t>(p) + huge - 1) & ~(huge - 1);
+    const std::uintptr_t e = (reinterpret_cast<std::uintptr_t>(p) + bytes) & ~(huge - 1);
+    if (e > b)
+        madvise(reinterpret_cast<void*>(b), e - b, MADV_HUGEPAGE);
+#else
+    (void)p;
+    (void)bytes;
+#endif
+}
+
+// The mapped file is read once, front to back, by each chunk's thread: map its page tables up front.
+void adviseSequential(const void* p, std::size_t bytes) {
+#if defined(__linux__)
+    void* q = const_cast<void*>(p);
+#if defined(MADV_POPULATE_READ)
+    if (madvise(q, bytes, MADV_POPULATE_READ) == 0)
+        return;
+#endif
+    madvise(q, bytes, MADV_SEQUENTIAL);
+#else
+    (void)p;
+    (void)bytes;
+#endif
+}
+
 std::size_t countLines(const char* b, const char* e) {
     std::size_t n = 0;
     while (b < e) {
@@ -164,8 +199,8 @@ std::size_t countLines(const char* b, const char* e) {
     return n;
 }
 
-void parseChunk(Chunk& ch, const RowParser& parser, Sample* out, const std::function<void(double)>* progress,
-                const char* fileBegin, std::size_t fileSize) {
+void parseChunk(Chunk& ch, const RowParser& parser, Sample* out,
+                const std::function<void(double)>* progress) {
     const char* p = ch.begin;
     long line = ch.firstLine;
     std::size_t row = 0;
@@ -194,7 +229,8 @@ void parseChunk(Chunk& ch, const RowParser& parser, Sample* out, const std::func
         p = nl ? nl + 1 : ch.end;
         if (progress && ++sinceProgress == 65536) {
             sinceProgress = 0;
-            (*progress)(static_cast<double>(p - fileBegin) / static_cast<double>(fileSize));
+            // Chunk 0 reports for all: the chunks are equal in size and parsed at the same pace.
+            (*progress)(static_cast<double>(p - ch.begin) / static_cast<double>(ch.end - ch.begin));
         }
     }
     ch.rows = row;
@@ -261,6 +297,8 @@ std::variant<GyroLog, LogError> readGyroLog(const std::string& pathIn, const Rea
         uchar* mapped = file.map(0, size);
         if (mapped) {
             data = reinterpret_cast<const char*>(mapped);
+            if (size > (1 << 22))
+                adviseSequential(data, static_cast<std::size_t>(size));
         } else {
             fallback = file.readAll();
             data = fallback.constData();
@@ -415,15 +453,16 @@ std::variant<GyroLog, LogError> readGyroLog(const std::string& pathIn, const Rea
         chunks[i].firstRow = totalLines;
         totalLines += lines[i];
     }
+    log.samples.reserve(totalLines);
+    adviseHugePages(log.samples.data(), totalLines * sizeof(Sample));
     log.samples.resize(totalLines);
     const RowParser parser{layout};
     {
         const std::function<void(double)>* prog = options.progress ? &options.progress : nullptr;
         std::vector<std::thread> pool;
         for (unsigned i = 1; i < threads; ++i)
-            pool.emplace_back(
-                [&, i] { parseChunk(chunks[i], parser, log.samples.data(), nullptr, data, n); });
-        parseChunk(chunks[0], parser, log.samples.data(), prog, data, n);
+            pool.emplace_back([&, i] { parseChunk(chunks[i], parser, log.samples.data(), nullptr); });
+        parseChunk(chunks[0], parser, log.samples.data(), prog);
         for (auto& t : pool)
             t.join();
     }
@@ -496,16 +535,25 @@ std::variant<GyroLog, LogError> readGyroLog(const std::string& pathIn, const Rea
             }
         const double tau0 = (s.back().t_s - s.front().t_s) / static_cast<double>(rows - 1);
         if (!options.allowNonUniform) {
-            // A dropped sample (2 tau0) or a stall must not pass; timestamp jitter of a few per cent may.
+            // A dropped sample (2 tau0) or a stall must not pass; timestamp jitter of a few per cent may. The
+            // reference is the median of (up to) 4097 intervals spread over the record: one gap cannot move
+            // it.
+            std::vector<double> dts;
+            const std::size_t stride = std::max<std::size_t>(1, (rows - 1) / 4097);
+            for (std::size_t i = 1; i < rows; i += stride)
+                dts.push_back(s[i].t_s - s[i - 1].t_s);
+            std::nth_element(dts.begin(), dts.begin() + static_cast<std::ptrdiff_t>(dts.size() / 2),
+                             dts.end());
+            const double ref = dts[dts.size() / 2];
             for (std::size_t i = 1; i < rows; ++i) {
                 const double dt = s[i].t_s - s[i - 1].t_s;
-                if (std::fabs(dt - tau0) > 0.25 * tau0) {
+                if (std::fabs(dt - ref) > 0.25 * ref) {
                     char buf[200];
                     std::snprintf(
                         buf, sizeof buf,
-                        "sampling is not uniform: interval %.6g s where the mean interval is %.6g s "
-                        "(a gap or a stall)",
-                        dt, tau0);
+                        "sampling is not uniform: interval %.6g s where the others are %.6g s (a gap or a "
+                        "stall; --allow-non-uniform uses the mean interval)",
+                        dt, ref);
                     return makeError(path, lineOfRow(i), buf);
                 }
             }

@@ -3,4 +3,8 @@ add_library(northseek_allan STATIC
     allan.h allan.cpp noise_id.h confidence.cpp noise_fit.h noise_fit.cpp streaming.h streaming.cpp)
 target_include_directories(northseek_allan PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(northseek_allan PUBLIC northseek_math Threads::Threads)
+# `#pragma omp simd` reductions only (no OpenMP runtime): lets the compiler vectorize the sums.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    target_compile_options(northseek_allan PRIVATE -fopenmp-simd)
+endif()
 northseek_target_warnings(northseek_allan)

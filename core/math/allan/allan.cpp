@@ -7,12 +7,14 @@
 #include <atomic>
 #include <charconv>
 #include <cmath>
+#include <limits>
+#include <memory>
 #include <thread>
 
-// The inner loops are written with 8 independent accumulators so that they vectorize; on x86-64 GCC builds an
-// AVX2/FMA clone next to the baseline one and picks at load time (same source, no intrinsics).
+// The inner loops are written with 8 independent accumulators so that they vectorize; on x86-64 GCC builds
+// AVX-512 and AVX2/FMA clones next to the baseline one and picks at load time (same source, no intrinsics).
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(__SANITIZE_ADDRESS__)
-#define NS_ALLAN_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
+#define NS_ALLAN_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
 #else
 #define NS_ALLAN_CLONES
 #endif
@@ -21,7 +23,7 @@ namespace northseek::allan {
 
 namespace {
 
-constexpr int lanes = 8;
+constexpr int lanes = 16; // two AVX-512 (four AVX2) accumulators: hides the FMA latency
 
 // sum_{i<count} (x[i+2m] - 2 x[i+m] + x[i])^2
 NS_ALLAN_CLONES double sumSecondDifferenceSq(const double* x, long count, long m) {
@@ -83,20 +85,149 @@ double sumModifiedSq(const double* x, long count, long m) {
     return s;
 }
 
+// Adds the block a[0..len) to the running lag-1 sums (the same sums NoiseIdAccumulator::add keeps, in a
+// vectorizable order).
+NS_ALLAN_CLONES void addBlock(detail::Lag1Sums& s, const double* a, long len) {
+    if (len <= 0)
+        return;
+    if (s.n == 0)
+        s.first = a[0];
+    else
+        s.sumLag += s.last * a[0];
+    double ts = 0.0, tq = 0.0, tl = 0.0;
+    const long pairs = len - 1;
+#pragma omp simd reduction(+ : ts, tq, tl)
+    for (long i = 0; i < pairs; ++i) {
+        const double v = a[i];
+        ts += v;
+        tq += v * v;
+        tl += v * a[i + 1];
+    }
+    const double lastValue = a[len - 1];
+    s.sum += ts + lastValue;
+    s.sumSq += tq + lastValue * lastValue;
+    s.sumLag += tl;
+    s.last = lastValue;
+    s.n += len;
+}
+
+// Noise identification of cluster size m on the phase x: cluster means z_j = (x[(j+1)m] - x[jm]) / m, and
+// their first and second differences, in blocks so that each level's sums vectorize.
+NS_ALLAN_CLONES detail::NoiseIdAccumulator identifyClusters(const double* x, long clusters, long m) {
+    detail::NoiseIdAccumulator id;
+    constexpr long block = 2048;
+    double z[block], w[block], v[block];
+    const double inv = 1.0 / static_cast<double>(m);
+    for (long b = 0; b < clusters; b += block) {
+        const long len = std::min(block, clusters - b);
+        const double* xb = x + b * m;
+        if (m == 1) {
+            for (long j = 0; j < len; ++j)
+                z[j] = xb[j + 1] - xb[j];
+        } else {
+            for (long j = 0; j < len; ++j)
+                z[j] = (xb[(j + 1) * m] - xb[j * m]) * inv;
+        }
+        long nw = 0, nv = 0;
+        const bool firstBlock = b == 0;
+        if (!firstBlock)
+            w[nw++] = z[0] - id.prev0;
+        for (long j = 1; j < len; ++j)
+            w[nw++] = z[j] - z[j - 1];
+        const bool haveW = id.level[1].n > 0;
+        if (nw > 0) {
+            if (haveW)
+                v[nv++] = w[0] - id.prev1;
+            for (long j = 1; j < nw; ++j)
+                v[nv++] = w[j] - w[j - 1];
+        }
+        addBlock(id.level[0], z, len);
+        addBlock(id.level[1], w, nw);
+        addBlock(id.level[2], v, nv);
+        id.prev0 = z[len - 1];
+        if (nw > 0)
+            id.prev1 = w[nw - 1];
+    }
+    return id;
+}
+
+detail::Lag1Sums concat(const detail::Lag1Sums& p, const detail::Lag1Sums& q) {
+    if (p.n == 0)
+        return q;
+    if (q.n == 0)
+        return p;
+    detail::Lag1Sums r;
+    r.n = p.n + q.n;
+    r.sum = p.sum + q.sum;
+    r.sumSq = p.sumSq + q.sumSq;
+    r.sumLag = p.sumLag + q.sumLag + p.last * q.first;
+    r.first = p.first;
+    r.last = q.last;
+    return r;
+}
+
+// The accumulator of the cluster means of run a followed by those of run b: the difference series gain the
+// terms that straddle the junction (w* = first z of b - last z of a, and the second differences around it).
+detail::NoiseIdAccumulator mergeRuns(const detail::NoiseIdAccumulator& a,
+                                     const detail::NoiseIdAccumulator& b) {
+    if (a.level[0].n == 0)
+        return b;
+    if (b.level[0].n == 0)
+        return a;
+    detail::NoiseIdAccumulator r;
+    const double wStar = b.level[0].first - a.level[0].last;
+    r.level[0] = concat(a.level[0], b.level[0]);
+    detail::Lag1Sums l1 = a.level[1];
+    l1.add(wStar);
+    r.level[1] = concat(l1, b.level[1]);
+    detail::Lag1Sums l2 = a.level[2];
+    if (a.level[1].n > 0)
+        l2.add(wStar - a.level[1].last);
+    if (b.level[1].n > 0)
+        l2.add(b.level[1].first - wStar);
+    r.level[2] = concat(l2, b.level[2]);
+    r.prev0 = b.prev0;
+    r.prev1 = r.level[1].last;
+    return r;
+}
+
+NS_ALLAN_CLONES double sumRates(const double* y, long n) {
+    double s = 0.0;
+#pragma omp simd reduction(+ : s)
+    for (long i = 0; i < n; ++i)
+        s += y[i];
+    return s;
+}
+
+void buildPhase(const double* y, long n, double mean, double* x) {
+    constexpr long block = 4096;
+    long double offset = 0.0L;
+    x[0] = 0.0;
+    for (long b = 0; b < n; b += block) {
+        const long e = std::min(n, b + block);
+        double local = 0.0;
+        const double base = static_cast<double>(offset);
+        for (long i = b; i < e; ++i) {
+            local += y[i] - mean;
+            x[i + 1] = base + local;
+        }
+        offset += static_cast<long double>(local);
+    }
+}
+
 struct RawSum {
     double sum = 0.0;
     long terms = 0;
 };
 
 // Phase x[0..n] (n+1 points, mean-removed, in units of rate * samples: tau0 is applied in the normalisation).
-RawSum rawSum(Deviation kind, const std::vector<double>& x, long m) {
-    const long np = static_cast<long>(x.size()); // phase points
+RawSum rawSum(Deviation kind, const double* x, long np, long m) {
     RawSum r;
     switch (kind) {
     case Deviation::OADEV:
         r.terms = np - 2 * m;
         if (r.terms > 0)
-            r.sum = sumSecondDifferenceSq(x.data(), r.terms, m);
+            r.sum = sumSecondDifferenceSq(x, r.terms, m);
         break;
     case Deviation::ADEV:
         r.terms = (np - 1) / m - 1;
@@ -110,12 +241,12 @@ RawSum rawSum(Deviation kind, const std::vector<double>& x, long m) {
     case Deviation::TDEV:
         r.terms = np - 3 * m + 1;
         if (r.terms > 0)
-            r.sum = sumModifiedSq(x.data(), r.terms, m);
+            r.sum = sumModifiedSq(x, r.terms, m);
         break;
     case Deviation::OHDEV:
         r.terms = np - 3 * m;
         if (r.terms > 0)
-            r.sum = sumThirdDifferenceSq(x.data(), r.terms, m);
+            r.sum = sumThirdDifferenceSq(x, r.terms, m);
         break;
     case Deviation::HDEV:
         r.terms = (np - 1) / m - 2;
@@ -131,7 +262,7 @@ RawSum rawSum(Deviation kind, const std::vector<double>& x, long m) {
         if (np < 3 || m > np - 1)
             break;
         r.terms = np - 2;
-        auto at = [&x, np](long i) {
+        auto at = [x, np](long i) {
             if (i < 0)
                 return 2.0 * x[0] - x[static_cast<std::size_t>(-i)];
             if (i > np - 1)
@@ -148,7 +279,7 @@ RawSum rawSum(Deviation kind, const std::vector<double>& x, long m) {
         for (long i = 1; i <= std::min(lo - 1, np - 2); ++i)
             slow(i);
         if (lo <= hi)
-            r.sum += sumSecondDifferenceSq(x.data() + (lo - m), hi - lo + 1, m);
+            r.sum += sumSecondDifferenceSq(x + (lo - m), hi - lo + 1, m);
         for (long i = std::max(lo, hi + 1); i <= np - 2; ++i)
             slow(i);
         break;
@@ -285,6 +416,19 @@ std::vector<long> logGrid(long maxM, int points) {
         if (static_cast<int>(g.size()) >= points)
             break;
     }
+    // Oversampling may give a few too many: drop the interior points whose neighbours are closest (in log).
+    while (static_cast<int>(g.size()) > points) {
+        std::size_t best = 1;
+        double bestGap = std::numeric_limits<double>::infinity();
+        for (std::size_t i = 1; i + 1 < g.size(); ++i) {
+            const double gap = static_cast<double>(g[i + 1]) / static_cast<double>(g[i - 1]);
+            if (gap < bestGap) {
+                bestGap = gap;
+                best = i;
+            }
+        }
+        g.erase(g.begin() + static_cast<std::ptrdiff_t>(best));
+    }
     return g;
 }
 
@@ -350,24 +494,18 @@ AllanCurve allanDeviation(const double* rates, std::size_t n, double tau0, const
     if (n < 2 || !(tau0 > 0.0))
         return curve;
 
-    // Phase from the mean-removed rates; long double accumulation keeps the running sum exact to ~1e-19.
-    long double mean = 0.0L;
-    for (std::size_t i = 0; i < n; ++i)
-        mean += rates[i];
-    mean /= static_cast<long double>(n);
-    std::vector<double> x(n + 1);
-    long double acc = 0.0L;
-    x[0] = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
-        acc += static_cast<long double>(rates[i]) - mean;
-        x[i + 1] = static_cast<double>(acc);
-    }
+    // Phase from the mean-removed rates. The mean only needs to be close (a residual mean is a linear phase,
+    // which every difference removes exactly); the running sum is kept in long double across blocks and in
+    // double within a block of 4096, where the partial sums stay small, so x carries no accumulated rounding.
+    const double mean = sumRates(rates, static_cast<long>(n)) / static_cast<double>(n);
+    const long np = static_cast<long>(n) + 1;          // phase points
+    std::unique_ptr<double[]> xbuf(new double[n + 1]); // no zero fill: every element is written below
+    double* const x = xbuf.get();
+    buildPhase(rates, static_cast<long>(n), mean, x);
 
     std::vector<long> m = mIn;
     std::sort(m.begin(), m.end());
     m.erase(std::unique(m.begin(), m.end()), m.end());
-    // Keep only sizes with at least one term (checked on the count alone, cheaply, before the real work).
-    const long np = static_cast<long>(n) + 1;
     auto termsFor = [&](long v) -> long {
         switch (kind) {
         case Deviation::OADEV:
@@ -395,22 +533,79 @@ AllanCurve allanDeviation(const double* rates, std::size_t n, double tau0, const
     curve.terms.resize(count);
     std::vector<std::optional<NoiseType>> identified(count);
 
-    auto work = [&](std::size_t i) {
+    // Work decomposition. The phase array (20 MB for 7 h at 100 Hz) does not fit in L2, and one pass per tau
+    // over it is memory-bound. So the record is cut into tiles of `tile` terms, and all small cluster sizes
+    // are done tile by tile: their three (four) streams x[i], x[i+m], x[i+2m] lie within a window that stays
+    // in L2, and the array comes from memory once for all of them. Larger sizes get one pass each, also in
+    // tiles. Per-tile partial sums are added in tile order, so the numbers do not depend on the number of
+    // threads.
+    constexpr long tile = 16384;
+    constexpr long smallM = 24576;
+    constexpr std::size_t maxTiled = 512; // beyond that (an "all" grid) per-tile storage is not worth it
+    const bool tiledKind = kind == Deviation::OADEV || kind == Deviation::OHDEV;
+    const long tiles = (np + tile - 1) / tile;
+    const std::size_t tiledCount = tiledKind ? std::min(count, maxTiled) : 0;
+    std::size_t smallCount = 0;
+    while (smallCount < tiledCount && m[smallCount] <= smallM)
+        ++smallCount;
+    // Noise identification in tiles for cluster sizes up to one tile (others are cheap: n / m strided reads).
+    std::size_t idCount = 0;
+    if (options.confidence)
+        while (idCount < std::min(count, maxTiled) && m[idCount] <= tile)
+            ++idCount;
+    std::vector<double> partial(tiledCount * static_cast<std::size_t>(tiles), 0.0);
+    std::vector<detail::NoiseIdAccumulator> runs(idCount * static_cast<std::size_t>(tiles));
+    auto tileSum = [&](std::size_t i, long t) {
+        const long terms = termsFor(m[i]);
+        const long b0 = t * tile;
+        const long len = std::min(tile, terms - b0);
+        if (len <= 0)
+            return;
+        partial[i * static_cast<std::size_t>(tiles) + static_cast<std::size_t>(t)] =
+            kind == Deviation::OADEV ? sumSecondDifferenceSq(x + b0, len, m[i])
+                                     : sumThirdDifferenceSq(x + b0, len, m[i]);
+    };
+    auto tileRun = [&](std::size_t i, long t) {
         const long mi = m[i];
-        const RawSum r = rawSum(kind, x, mi);
-        curve.tau[i] = static_cast<double>(mi) * tau0;
-        curve.terms[i] = r.terms;
-        curve.dev[i] = detail::normalisedDeviation(kind, r.sum, r.terms, mi, tau0);
-        if (options.confidence) {
-            const long clusters = static_cast<long>(n) / mi;
-            if (clusters >= detail::minClustersForNoiseId) {
-                detail::NoiseIdAccumulator id;
-                const double inv = 1.0 / static_cast<double>(mi);
-                for (long j = 0; j < clusters; ++j)
-                    id.add((x[static_cast<std::size_t>((j + 1) * mi)] - x[static_cast<std::size_t>(j * mi)]) *
-                           inv);
-                identified[i] = id.identify(kind);
-            }
+        const long clusters = static_cast<long>(n) / mi;
+        if (clusters < detail::minClustersForNoiseId)
+            return;
+        const long j0 = (t * tile + mi - 1) / mi;
+        const long j1 = std::min(clusters, ((t + 1) * tile + mi - 1) / mi);
+        if (j1 > j0)
+            runs[i * static_cast<std::size_t>(tiles) + static_cast<std::size_t>(t)] =
+                identifyClusters(x + j0 * mi, j1 - j0, mi);
+    };
+    struct Item {
+        int type; // 0: all small sizes on one tile; 1: one larger size on a group of tiles; 2: one size whole
+        std::size_t a;
+        long b;
+    };
+    std::vector<Item> items;
+    constexpr long group = 8;
+    for (std::size_t i = count; i-- > 0;) {
+        if (i >= tiledCount)
+            items.push_back({2, i, 0});
+        else if (i >= smallCount)
+            for (long t = 0; t < tiles; t += group)
+                items.push_back({1, i, t});
+    }
+    if (smallCount > 0 || idCount > 0)
+        for (long t = 0; t < tiles; ++t)
+            items.push_back({0, 0, t});
+    auto run = [&](const Item& it) {
+        if (it.type == 0) {
+            for (std::size_t i = 0; i < smallCount; ++i)
+                tileSum(i, it.b);
+            for (std::size_t i = 0; i < idCount; ++i)
+                tileRun(i, it.b);
+        } else if (it.type == 1) {
+            for (long t = it.b; t < std::min(tiles, it.b + group); ++t)
+                tileSum(it.a, t);
+        } else {
+            const RawSum r = rawSum(kind, x, np, m[it.a]);
+            curve.terms[it.a] = r.terms;
+            curve.dev[it.a] = r.sum; // normalised below
         }
     };
 
@@ -420,17 +615,15 @@ AllanCurve allanDeviation(const double* rates, std::size_t n, double tau0, const
     // save.
     if (n < 50000)
         threads = 1;
-    threads = std::min<unsigned>(threads, static_cast<unsigned>(std::max<std::size_t>(1, count)));
+    threads = std::min<unsigned>(threads, static_cast<unsigned>(std::max<std::size_t>(1, items.size())));
     if (threads <= 1) {
-        for (std::size_t i = 0; i < count; ++i)
-            work(i);
+        for (const Item& it : items)
+            run(it);
     } else {
-        // Largest m first: the per-tau cost is about the same (O(n)), but the coarse taus touch memory
-        // farther apart.
         std::atomic<std::size_t> next{0};
         auto loop = [&] {
-            for (std::size_t k = next++; k < count; k = next++)
-                work(count - 1 - k);
+            for (std::size_t k = next++; k < items.size(); k = next++)
+                run(items[k]);
         };
         std::vector<std::thread> pool;
         for (unsigned t = 1; t < threads; ++t)
@@ -438,6 +631,33 @@ AllanCurve allanDeviation(const double* rates, std::size_t n, double tau0, const
         loop();
         for (auto& th : pool)
             th.join();
+    }
+
+    for (std::size_t i = 0; i < count; ++i) {
+        const long mi = m[i];
+        curve.tau[i] = static_cast<double>(mi) * tau0;
+        if (i < tiledCount) {
+            double sum = 0.0;
+            for (long t = 0; t < tiles; ++t)
+                sum += partial[i * static_cast<std::size_t>(tiles) + static_cast<std::size_t>(t)];
+            curve.terms[i] = termsFor(mi);
+            curve.dev[i] = sum;
+        }
+        curve.dev[i] = detail::normalisedDeviation(kind, curve.dev[i], curve.terms[i], mi, tau0);
+        if (options.confidence) {
+            const long clusters = static_cast<long>(n) / mi;
+            if (clusters < detail::minClustersForNoiseId)
+                continue;
+            if (i < idCount) {
+                detail::NoiseIdAccumulator id;
+                for (long t = 0; t < tiles; ++t)
+                    id = mergeRuns(id,
+                                   runs[i * static_cast<std::size_t>(tiles) + static_cast<std::size_t>(t)]);
+                identified[i] = id.identify(kind);
+            } else {
+                identified[i] = identifyClusters(x, clusters, mi).identify(kind);
+            }
+        }
     }
 
     if (options.confidence)

@@ -22,6 +22,7 @@ struct StreamingAllan::Impl {
         long terms = 0;
         double w = 0.0;        // MDEV: running window sum of second differences
         long untilCluster = 0; // samples left in the current noise-id cluster
+        double inv = 1.0;      // 1 / m, as the batch engine multiplies
         detail::NoiseIdAccumulator id;
     };
     std::vector<Point> pts;
@@ -51,8 +52,10 @@ struct StreamingAllan::Impl {
 
     void reset() {
         pts.assign(m.size(), Point{});
-        for (std::size_t i = 0; i < m.size(); ++i)
+        for (std::size_t i = 0; i < m.size(); ++i) {
             pts[i].untilCluster = m[i];
+            pts[i].inv = 1.0 / static_cast<double>(m[i]);
+        }
         std::fill(ring.begin(), ring.end(), 0.0);
         k = 0;
         phase = 0.0L;
@@ -81,7 +84,7 @@ struct StreamingAllan::Impl {
             if (--p.untilCluster == 0) {
                 p.untilCluster = m[t];
                 clusterEnd = true;
-                p.id.add((xk - at(kk - mm)) / static_cast<double>(mm));
+                p.id.add(mm == 1 ? xk - at(kk - 1) : (xk - at(kk - mm)) * p.inv);
             }
             switch (kind) {
             case Deviation::OADEV:

@@ -1,0 +1,247 @@
+// Gyro log CSV reader (ARCHITECTURE.md): the format's rules, every bad-input message (FILE:LINE: problem),
+// line numbers across the parallel chunks of a large file, and session folders.
+#include "core/recording/gyro_log.h"
+
+#include <QDir>
+#include <QFile>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <cmath>
+#include <string>
+
+using namespace northseek;
+using namespace northseek::recording;
+
+class TestGyroLog : public QObject {
+    Q_OBJECT
+    QTemporaryDir dir_;
+
+    std::string write(const QString& name, const QByteArray& content) {
+        const QString p = dir_.filePath(name);
+        QFile f(p);
+        if (!f.open(QIODevice::WriteOnly))
+            qFatal("cannot write %s", qPrintable(p));
+        f.write(content);
+        return p.toStdString();
+    }
+    static GyroLog ok(const std::variant<GyroLog, LogError>& r) {
+        if (const auto* e = std::get_if<LogError>(&r))
+            qFatal("unexpected error: %s", e->message.c_str());
+        return std::get<GyroLog>(r);
+    }
+    // Expects an error on `line` whose problem contains `needle`; the message is "FILE:LINE: problem", one
+    // line.
+    static void expectError(const std::variant<GyroLog, LogError>& r, const std::string& file, long line,
+                            const char* needle) {
+        QVERIFY2(std::holds_alternative<LogError>(r), "expected an error");
+        const LogError& e = std::get<LogError>(r);
+        QCOMPARE(e.file, file);
+        QCOMPARE(e.line, line);
+        QVERIFY2(e.problem.find(needle) != std::string::npos, e.message.c_str());
+        QCOMPARE(e.message, file + ":" + std::to_string(line) + ": " + e.problem);
+        QVERIFY(e.message.find('\n') == std::string::npos);
+    }
+
+private slots:
+    void fullColumns() {
+        const auto p = write("full.csv", "# latitude_deg: 29.5\n# sensor: scc1300\n"
+                                         "t_s,rate_dps,table_deg,temp_c,phase,position\n"
+                                         "0.00,0.0036,0,25.1,dwell,0\n"
+                                         "0.01,-0.0012,0,25.1,dwell,0\n"
+                                         "0.02,1.5e-3,45.5,25.2,move,1\n"
+                                         "0.03,+2E-3,90,,settle,\n");
+        const GyroLog log = ok(readGyroLog(p));
+        QCOMPARE(log.path, p);
+        QCOMPARE(log.samples.size(), std::size_t(4));
+        QVERIFY(log.hasTime && log.hasTable && log.hasTemp && log.hasPhase && log.hasPosition);
+        QCOMPARE(metadataNumber(log, "latitude_deg"), 29.5);
+        QCOMPARE(log.metadata.at("sensor"), std::string("scc1300"));
+        QVERIFY(std::isnan(metadataNumber(log, "sensor")));
+        QVERIFY(std::isnan(metadataNumber(log, "missing")));
+        QVERIFY(std::fabs(log.tau0_s - 0.01) < 1e-15);
+        QCOMPARE(log.samples[0].rate_dps, 0.0036);
+        QCOMPARE(log.samples[2].table_deg, 45.5);
+        QCOMPARE(log.samples[2].phase, Phase::Move);
+        QCOMPARE(log.samples[2].position, 1);
+        QCOMPARE(log.samples[3].rate_dps, 2e-3);
+        QVERIFY(std::isnan(log.samples[3].temp_c)); // blank optional field
+        QCOMPARE(log.samples[3].position, -1);
+        QCOMPARE(log.samples[3].phase, Phase::Settle);
+        QCOMPARE(log.samples[3].seq, std::uint64_t(3));
+        QCOMPARE(rates(log), (std::vector<double>{0.0036, -0.0012, 1.5e-3, 2e-3}));
+    }
+    void loneUnnamedColumnNeedsRate() {
+        const auto p = write("lone.csv", "0.1\n0.2\n-0.3\n0.4\n");
+        expectError(readGyroLog(p), p, 1, "--rate-hz");
+        ReadOptions o;
+        o.rateHz = 200.0;
+        const GyroLog log = ok(readGyroLog(p, o));
+        QCOMPARE(log.samples.size(), std::size_t(4));
+        QCOMPARE(log.tau0_s, 0.005);
+        QCOMPARE(log.samples[3].t_s, 0.015);
+        QCOMPARE(log.samples[2].rate_dps, -0.3);
+        QVERIFY(!log.hasTime);
+    }
+    void singleNamedColumnIsTheRate() {
+        ReadOptions o;
+        o.rateHz = 100.0;
+        const auto p = write("named.csv", "# a comment without a colon\nrate\n1\n2\n3\n");
+        const GyroLog log = ok(readGyroLog(p, o));
+        QCOMPARE(rates(log), (std::vector<double>{1, 2, 3}));
+    }
+    void crlfAndCommentsInsideData() {
+        const auto p = write("crlf.csv", "t_s,rate_dps\r\n0,1\r\n# note\r\n\r\n1,2\r\n2,3\r\n3,x\r\n");
+        expectError(readGyroLog(p), p, 7, "'x' is not a number");
+        const auto q = write("crlf2.csv", "t_s,rate_dps\r\n0,1\r\n# note\r\n\r\n1,2\r\n2,3\r\n");
+        QCOMPARE(ok(readGyroLog(q)).samples.size(), std::size_t(3));
+    }
+    void otherRateColumn() {
+        const auto p = write("cols.csv", "t_s,rate_dps,rate_y_dps,extra\n0,1,10,a\n1,2,20,b\n2,3,30,c\n");
+        ReadOptions o;
+        o.rateColumn = "rate_y_dps";
+        QCOMPARE(rates(ok(readGyroLog(p, o))), (std::vector<double>{10, 20, 30}));
+        o.rateColumn = "rate_z_dps";
+        expectError(readGyroLog(p, o), p, 1,
+                    "unknown column 'rate_z_dps' (columns: t_s, rate_dps, rate_y_dps, extra)");
+    }
+
+    // --- bad input: one line, file and line and problem ---
+    void emptyFile() {
+        const auto p = write("empty.csv", "");
+        expectError(readGyroLog(p), p, 1, "empty file");
+        const auto q = write("comments.csv", "# only: metadata\n");
+        expectError(readGyroLog(q), q, 1, "no header row and no samples");
+    }
+    void textInNumberColumn() {
+        const auto p = write("text.csv", "t_s,rate_dps\n0,1\n0.01,abc\n");
+        expectError(readGyroLog(p), p, 3, "rate_dps 'abc' is not a number");
+        const auto q = write("text2.csv", "t_s,rate_dps\n0,1\n0.01,1.5x\n0.02,1\n");
+        expectError(readGyroLog(q), q, 3, "'1.5x' is not a number");
+    }
+    void nanAndInf() {
+        for (const char* bad : {"nan", "NaN", "inf", "-inf", "infinity"}) {
+            const auto p =
+                write("nan.csv", QByteArray("t_s,rate_dps\n0,1\n0.01,2\n0.02,") + bad + "\n0.03,1\n");
+            expectError(readGyroLog(p), p, 4, "not a finite number");
+        }
+        const auto p = write("nant.csv", "t_s,rate_dps\nnan,1\n");
+        expectError(readGyroLog(p), p, 2, "t_s is nan");
+        const auto q = write("huge.csv", "t_s,rate_dps\n0,1e999\n");
+        expectError(readGyroLog(q), q, 2, "out of range");
+    }
+    void tooFewSamples() {
+        const auto p = write("two.csv", "t_s,rate_dps\n0,1\n0.01,2\n");
+        expectError(readGyroLog(p), p, 3, "only 2 samples (need at least 3)");
+        const auto q = write("none.csv", "t_s,rate_dps\n");
+        expectError(readGyroLog(q), q, 1, "no samples");
+    }
+    void timeMustIncrease() {
+        const auto p = write("back.csv", "t_s,rate_dps\n0,1\n0.01,1\n0.02,1\n0.015,1\n0.03,1\n");
+        expectError(readGyroLog(p), p, 5, "time does not increase");
+        const auto q = write("same.csv", "t_s,rate_dps\n0,1\n0.01,1\n0.01,1\n");
+        expectError(readGyroLog(q), q, 4, "time does not increase");
+    }
+    void nonUniformSampling() {
+        const auto p = write("gap.csv", "t_s,rate_dps\n0,1\n0.01,1\n0.02,1\n0.04,1\n0.05,1\n0.06,1\n");
+        expectError(readGyroLog(p), p, 5, "not uniform");
+        ReadOptions o;
+        o.allowNonUniform = true;
+        QVERIFY(std::fabs(ok(readGyroLog(p, o)).tau0_s - 0.012) < 1e-12);
+    }
+    void rateHzMustAgreeWithTime() {
+        const auto p = write("hz.csv", "t_s,rate_dps\n0,1\n0.01,1\n0.02,1\n");
+        ReadOptions o;
+        o.rateHz = 50.0;
+        expectError(readGyroLog(p, o), p, 1, "disagrees");
+        o.rateHz = 100.0;
+        QVERIFY(std::holds_alternative<GyroLog>(readGyroLog(p, o)));
+    }
+    void malformedRows() {
+        const auto p = write("fields.csv", "t_s,rate_dps\n0,1\n0.01,1,7\n");
+        expectError(readGyroLog(p), p, 3, "3 fields, but the header has 2");
+        const auto q = write("short.csv", "t_s,rate_dps,table_deg\n0,1,0\n0.01,1\n");
+        expectError(readGyroLog(q), q, 3, "2 fields, but the header has 3");
+        const auto r = write("phase.csv", "t_s,rate_dps,phase\n0,1,dwell\n0.01,1,spinning\n");
+        expectError(readGyroLog(r), r, 3, "phase 'spinning'");
+        const auto s = write("pos.csv", "t_s,rate_dps,position\n0,1,2.5\n");
+        expectError(readGyroLog(s), s, 2, "position '2.5'");
+        const auto t = write("noheader.csv", "0,1\n1,2\n");
+        expectError(readGyroLog(t), t, 1, "expected a header row");
+        const auto u = write("dup.csv", "t_s,rate_dps,t_s\n");
+        expectError(readGyroLog(u), u, 1, "appears twice");
+        const auto v = write("blank.csv", "t_s,rate_dps\n0,\n");
+        expectError(readGyroLog(v), v, 2, "empty rate_dps");
+    }
+    void missingFile() {
+        const std::string p = dir_.filePath("nope.csv").toStdString();
+        const auto r = readGyroLog(p);
+        QVERIFY(std::holds_alternative<LogError>(r));
+        QCOMPARE(std::get<LogError>(r).message, p + ": no such file or session folder");
+        const auto d = readGyroLog(dir_.path().toStdString());
+        QVERIFY(std::get<LogError>(d).message.find("without samples.csv") != std::string::npos);
+    }
+
+    // --- large files: parallel chunks keep exact line numbers and order ---
+    void largeFileChunks() {
+        QByteArray csv = "# latitude_deg: 10\nt_s,rate_dps\n";
+        const int rows = 200000; // ~3.6 MB: several chunks
+        for (int i = 0; i < rows; ++i) {
+            csv += QByteArray::number(i * 0.01, 'f', 2) + ',' + QByteArray::number(i % 1000) + '\n';
+            if (i == 150000)
+                csv += "# a comment in the middle\n";
+        }
+        const auto p = write("big.csv", csv);
+        double lastProgress = -1.0;
+        int calls = 0;
+        ReadOptions o;
+        o.progress = [&](double f) {
+            QVERIFY(f >= lastProgress);
+            lastProgress = f;
+            ++calls;
+        };
+        const GyroLog log = ok(readGyroLog(p, o));
+        QCOMPARE(log.samples.size(), std::size_t(rows));
+        QCOMPARE(lastProgress, 1.0);
+        QVERIFY(calls >= 2);
+        for (int i : {0, 1, 99999, 100000, 150000, 150001, rows - 1}) {
+            QCOMPARE(log.samples[static_cast<std::size_t>(i)].rate_dps, static_cast<double>(i % 1000));
+            QCOMPARE(log.samples[static_cast<std::size_t>(i)].seq, static_cast<std::uint64_t>(i));
+        }
+        // An error late in the file (another chunk, after the comment): its line number is exact.
+        QByteArray bad = csv;
+        const QByteArray needle = "1900.00,0\n"; // row 190000: line 2 + 190000 + 1 (comment) + 1
+        const int at = bad.indexOf(needle);
+        QVERIFY(at > 0);
+        bad.replace(at, needle.size(), "1900.00,zz\n");
+        const auto q = write("bigbad.csv", bad);
+        expectError(readGyroLog(q), q, 190004, "'zz' is not a number");
+        // A time step backwards late in the file, after the comment.
+        QByteArray back = csv;
+        back.replace(back.indexOf("1950.00,"), 8, "1949.00,");
+        const auto r = write("bigback.csv", back);
+        expectError(readGyroLog(r), r, 195004, "time does not increase");
+    }
+
+    // --- session folder ---
+    void sessionFolder() {
+        QDir d(dir_.path());
+        QVERIFY(d.mkpath("session-1"));
+        write("session-1/samples.csv", "t_s,rate_dps,table_deg\n0,1,0\n0.01,2,0\n0.02,3,0\n");
+        write("session-1/session.json",
+              R"({"latitude_deg": 29.5, "software_version": "0.1.0", "site": {"longitude_deg": 114.3},)"
+              R"( "plan": {"kind": "four-position", "positions": [0, 90]}})");
+        const std::string folder = dir_.filePath("session-1").toStdString();
+        const GyroLog log = ok(readGyroLog(folder));
+        QCOMPARE(log.path, dir_.filePath("session-1/samples.csv").toStdString());
+        QCOMPARE(metadataNumber(log, "latitude_deg"), 29.5);
+        QCOMPARE(metadataNumber(log, "site.longitude_deg"), 114.3);
+        QCOMPARE(metadataNumber(log, "longitude_deg"), 114.3);
+        QCOMPARE(log.metadata.at("plan.kind"), std::string("four-position"));
+        QCOMPARE(log.metadata.at("software_version"), std::string("0.1.0"));
+        QCOMPARE(log.samples.size(), std::size_t(3));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestGyroLog)
+#include "tst_gyro_log.moc"
