@@ -1,3 +1,10 @@
 # North-finding estimators, noise covariances, planner, and the analyze/plan CLI.
 northseek_add_qtest(tst_northfinding SOURCES tst_northfinding.cpp sim_helpers.h
                     LIBS northseek_northfinding northseek_noise northseek_recording)
+northseek_add_qtest(tst_northfinding_soak SOURCES tst_northfinding_soak.cpp sim_helpers.h
+                    LIBS northseek_filter northseek_northfinding northseek_noise LABELS soak TIMEOUT 3600)
+# analyze / plan through the built executable.
+northseek_add_qtest(tst_cli_northfinding SOURCES tst_cli_northfinding.cpp sim_helpers.h
+                    LIBS northseek_noise Qt6::Core)
+target_compile_definitions(tst_cli_northfinding PRIVATE NORTHSEEK_CLI_EXE="$<TARGET_FILE:northseek-cli>")
+add_dependencies(tst_cli_northfinding northseek-cli)
