@@ -195,7 +195,7 @@ void VectorNavGyro::sample(const VnSentence& s) {
     if (reconnecting_) {
         // Samples lost while the link was down: estimated from host time (the only clock that kept running).
         reconnecting_ = false;
-        if (sinceLost_.isValid() && haveFirst_) {
+        if (sinceLost_.isValid() && sampleIndex_ > 0) {
             const auto missed =
                 static_cast<std::uint64_t>(std::llround(sinceLost_.elapsed() / 1000.0 * rateHz_));
             noteGap(double(sampleIndex_) / rateHz_, missed);
