@@ -1,5 +1,6 @@
 #include "core/io/codecs/decode.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 
@@ -87,8 +88,9 @@ std::optional<std::uint64_t> parseUInt(std::string_view text) {
 std::string formatFixed(double value, int decimals) {
     if (!std::isfinite(value))
         return "nan";
-    char buf[64];
-    const auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, value, std::chars_format::fixed, decimals);
+    char buf[400]; // DBL_MAX in fixed notation is 309 digits: every finite value fits (found by fuzz_gyr)
+    const auto [ptr, ec] =
+        std::to_chars(buf, buf + sizeof buf, value, std::chars_format::fixed, std::clamp(decimals, 0, 60));
     if (ec != std::errc())
         return "nan";
     std::string out(buf, ptr);

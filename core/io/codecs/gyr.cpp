@@ -23,6 +23,9 @@ template <std::size_t N> std::size_t splitCommas(std::string_view s, std::string
     }
 }
 
+// No gyro measures 1e5 deg/s; a "valid" line claiming more is corrupt in a way the checksum missed.
+constexpr double maxRateDps = 1.0e5;
+
 std::optional<std::uint32_t> parseStatus(std::string_view s) {
     if (s.size() > 2 && s[0] == '0' && (s[1] == 'x' || s[1] == 'X')) {
         return parseHex(s.substr(2));
@@ -79,6 +82,8 @@ Decoded<GyrFrame> decodeGyr(std::string_view line) {
             return D::failure(DecodeError::BadNumber, "rate '" + std::string(f[1 + i]) + "'");
         if (!std::isfinite(*r))
             return D::failure(DecodeError::NotFinite, "rate");
+        if (std::fabs(*r) > maxRateDps)
+            return D::failure(DecodeError::OutOfRange, "rate beyond 1e5 deg/s");
         out.rate_dps[i] = *r;
     }
     const auto temp = parseDouble(f[n - 2]);
@@ -86,6 +91,8 @@ Decoded<GyrFrame> decodeGyr(std::string_view line) {
         return D::failure(DecodeError::BadNumber, "temperature '" + std::string(f[n - 2]) + "'");
     if (!std::isfinite(*temp))
         return D::failure(DecodeError::NotFinite, "temperature");
+    if (*temp < -273.15 || *temp > 1000.0)
+        return D::failure(DecodeError::OutOfRange, "temperature");
     out.temp_c = *temp;
     const auto st = parseStatus(f[n - 1]);
     if (!st)

@@ -279,6 +279,9 @@ private slots:
         QTest::newRow("time above 2^32")
             << q(withXor("GYR,4294967296,0.1,25.31,0")) << DecodeError::OutOfRange;
         QTest::newRow("empty field") << q(withXor("GYR,123456,,25.31,0")) << DecodeError::BadNumber;
+        QTest::newRow("absurd rate") << q(withXor("GYR,1,2e5,25.31,0")) << DecodeError::OutOfRange;
+        // Found by fuzz_gyr: a huge but finite temperature once re-encoded as "nan".
+        QTest::newRow("absurd temperature") << q(withXor("GYR,12,0.1,4e118,0")) << DecodeError::OutOfRange;
         QTest::newRow("other sentence") << "$GPGGA,1,2*00" << DecodeError::BadStart;
         QTest::newRow("comment") << "# bridge v2" << DecodeError::Ignored;
     }
@@ -418,6 +421,7 @@ private slots:
         QVERIFY(!parseUInt("-1").has_value());
         QCOMPARE(q(formatFixed(1536000.0 / 3, 2)), QStringLiteral("512000.00"));
         QCOMPARE(q(formatFixed(std::nan(""), 2)), QStringLiteral("nan"));
+        QCOMPARE(int(formatFixed(1.7e308, 2).size()), 309 + 3); // every finite value formats (fuzz finding)
     }
 };
 
