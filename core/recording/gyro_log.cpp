@@ -57,88 +57,147 @@ struct Layout {
     bool hasHeader = true;
 };
 
-// A row's fields, parsed. Returns an empty string on success, else the problem.
+// Decimal fast path (Clinger): [+-]digits[.digits] with at most 15 significant digits is mantissa / 10^k with
+// both exactly representable, so one IEEE division gives the correctly rounded value, the same double that
+// std::from_chars returns. Anything else (exponents, long mantissas, nan, inf) goes to std::from_chars.
+// Returns the end of the number, or nullptr when the fast path does not apply.
+inline const char* fastDecimal(const char* p, const char* e, double& out) {
+    static constexpr double pow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+                                       1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+    bool neg = false;
+    if (p < e && (*p == '-' || *p == '+')) {
+        neg = *p == '-';
+        ++p;
+    }
+    std::uint64_t mant = 0;
+    int digits = 0, frac = 0;
+    const char* start = p;
+    while (p < e && static_cast<unsigned char>(*p - '0') < 10) {
+        mant = mant * 10 + static_cast<unsigned>(*p - '0');
+        digits += (mant != 0);
+        ++p;
+    }
+    const bool intDigits = p > start;
+    if (p < e && *p == '.') {
+        ++p;
+        const char* fs = p;
+        while (p < e && static_cast<unsigned char>(*p - '0') < 10) {
+            mant = mant * 10 + static_cast<unsigned>(*p - '0');
+            digits += (mant != 0);
+            ++p;
+        }
+        frac = static_cast<int>(p - fs);
+        if (!intDigits && frac == 0)
+            return nullptr;
+    } else if (!intDigits) {
+        return nullptr;
+    }
+    if (digits > 15 || frac > 22 || (p < e && (*p == 'e' || *p == 'E')))
+        return nullptr;
+    const double v = static_cast<double>(mant) / pow10[frac];
+    out = neg ? -v : v;
+    return p;
+}
+
+// A row's fields, parsed in one pass. Returns an empty string on success, else the problem.
 struct RowParser {
     const Layout& layout;
+
+    static bool isEnd(const char* p, const char* e) { return p == e || *p == ',' || *p == '\r'; }
+
     std::string parse(std::string_view line, Sample& s) const {
-        std::size_t field = 0;
-        std::size_t pos = 0;
-        bool haveRate = false, haveTime = false;
-        while (true) {
-            const std::size_t comma = line.find(',', pos);
-            const std::string_view raw =
-                line.substr(pos, comma == std::string_view::npos ? line.size() - pos : comma - pos);
-            if (field >= layout.cols.size())
+        const char* p = line.data();
+        const char* const e = line.data() + line.size();
+        const std::size_t ncols = layout.cols.size();
+        for (std::size_t field = 0;; ++field) {
+            if (field >= ncols)
                 return std::to_string(countFields(line)) + " fields, but the header has " +
-                       std::to_string(layout.cols.size());
+                       std::to_string(ncols);
             const Col c = layout.cols[field];
-            const std::string_view v = trim(raw);
-            switch (c) {
-            case Col::Time:
-            case Col::Rate:
-            case Col::Table:
-            case Col::Temp: {
-                if (v.empty()) {
+            while (p < e && (*p == ' ' || *p == '\t'))
+                ++p;
+            if (c == Col::Time || c == Col::Rate || c == Col::Table || c == Col::Temp) {
+                double d = 0.0;
+                const char* q = isEnd(p, e) ? p : fastDecimal(p, e, d);
+                if (q) {
+                    while (q < e && (*q == ' ' || *q == '\t'))
+                        ++q;
+                }
+                if (!q || !isEnd(q, e)) {
+                    // Slow path: the whole field, checked by std::from_chars, with a precise message.
+                    const char* fe = p;
+                    while (fe < e && *fe != ',')
+                        ++fe;
+                    const std::string_view v = trim(std::string_view(p, static_cast<std::size_t>(fe - p)));
+                    if (std::string problem = slowNumber(v, layout.names[field], d); !problem.empty())
+                        return problem;
+                    q = fe;
+                } else if (q == p) { // empty field
                     if (c == Col::Time || c == Col::Rate)
                         return "empty " + layout.names[field] + " (a number is required)";
-                    break; // optional column left blank: NaN
+                    d = std::numeric_limits<double>::quiet_NaN();
                 }
-                double d = 0.0;
-                const char* b = v.data();
-                const char* e = v.data() + v.size();
-                if (*b == '+')
-                    ++b;
-                const auto res = std::from_chars(b, e, d);
-                if (res.ec == std::errc::result_out_of_range)
-                    return layout.names[field] + " '" + shown(v) + "' is out of range";
-                if (res.ec != std::errc() || res.ptr != e)
-                    return layout.names[field] + " '" + shown(v) + "' is not a number";
-                if (!std::isfinite(d))
-                    return layout.names[field] + " is " + shown(v) + " (not a finite number)";
-                if (c == Col::Time) {
+                switch (c) {
+                case Col::Time:
                     s.t_s = d;
-                    haveTime = true;
-                } else if (c == Col::Rate) {
+                    break;
+                case Col::Rate:
                     s.rate_dps = d;
-                    haveRate = true;
-                } else if (c == Col::Table) {
+                    break;
+                case Col::Table:
                     s.table_deg = d;
-                } else {
+                    break;
+                default:
                     s.temp_c = d;
+                    break;
                 }
-                break;
-            }
-            case Col::Phase:
-                if (!v.empty()) {
+                p = q;
+            } else {
+                const char* fe = p;
+                while (fe < e && *fe != ',')
+                    ++fe;
+                const std::string_view v = trim(std::string_view(p, static_cast<std::size_t>(fe - p)));
+                if (c == Col::Phase && !v.empty()) {
                     s.phase = parsePhase(v);
                     if (s.phase == Phase::Unknown)
                         return "phase '" + shown(v) + "' is not move, settle or dwell";
-                }
-                break;
-            case Col::Position:
-                if (!v.empty()) {
-                    int p = 0;
-                    const auto res = std::from_chars(v.data(), v.data() + v.size(), p);
-                    if (res.ec != std::errc() || res.ptr != v.data() + v.size() || p < -1)
+                } else if (c == Col::Position && !v.empty()) {
+                    int pos = 0;
+                    const auto res = std::from_chars(v.data(), v.data() + v.size(), pos);
+                    if (res.ec != std::errc() || res.ptr != v.data() + v.size() || pos < -1)
                         return "position '" + shown(v) + "' is not a whole number >= -1";
-                    s.position = p;
+                    s.position = pos;
                 }
-                break;
-            case Col::Ignored:
-                break;
+                p = fe;
             }
-            ++field;
-            if (comma == std::string_view::npos)
-                break;
-            pos = comma + 1;
+            if (p < e && *p == '\r')
+                ++p;
+            if (p >= e) {
+                if (field + 1 != ncols)
+                    return std::to_string(field + 1) + " fields, but the header has " + std::to_string(ncols);
+                return {};
+            }
+            ++p; // the comma
         }
-        if (field != layout.cols.size())
-            return std::to_string(field) + " fields, but the header has " +
-                   std::to_string(layout.cols.size());
-        (void)haveTime;
-        (void)haveRate;
+    }
+
+    static std::string slowNumber(std::string_view v, const std::string& name, double& d) {
+        if (v.empty())
+            return "empty " + name;
+        const char* b = v.data();
+        const char* e = v.data() + v.size();
+        if (*b == '+')
+            ++b;
+        const auto res = std::from_chars(b, e, d);
+        if (res.ec == std::errc::result_out_of_range)
+            return name + " '" + shown(v) + "' is out of range";
+        if (res.ec != std::errc() || res.ptr != e)
+            return name + " '" + shown(v) + "' is not a number";
+        if (!std::isfinite(d))
+            return name + " is " + shown(v) + " (not a finite number)";
         return {};
     }
+
     static std::size_t countFields(std::string_view line) {
         return static_cast<std::size_t>(std::count(line.begin(), line.end(), ',')) + 1;
     }
@@ -170,6 +229,35 @@ void adviseHugePages(void* p, std::size_t bytes) {
 #endif
 }
 
+// The kernel zeroes fresh pages on first touch; do that for the big Sample array on all threads at once
+// rather than inside resize() on one.
+void prefault(void* p, std::size_t bytes, unsigned threads) {
+#if defined(__linux__) && defined(MADV_POPULATE_WRITE)
+    if (threads < 2 || bytes < (std::size_t(64) << 20))
+        return;
+    constexpr std::uintptr_t page = 4096;
+    const std::uintptr_t b = (reinterpret_cast<std::uintptr_t>(p) + page - 1) & ~(page - 1);
+    const std::uintptr_t e = (reinterpret_cast<std::uintptr_t>(p) + bytes) & ~(page - 1);
+    if (e <= b)
+        return;
+    std::vector<std::thread> pool;
+    const std::uintptr_t step = ((e - b) / threads + page - 1) & ~(page - 1);
+    for (unsigned i = 0; i < threads; ++i) {
+        const std::uintptr_t lo = b + i * step;
+        const std::uintptr_t hi = std::min(e, lo + step);
+        if (lo < hi)
+            pool.emplace_back(
+                [lo, hi] { madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_POPULATE_WRITE); });
+    }
+    for (auto& t : pool)
+        t.join();
+#else
+    (void)p;
+    (void)bytes;
+    (void)threads;
+#endif
+}
+
 // The mapped file is read once, front to back, by each chunk's thread: map its page tables up front.
 void adviseSequential(const void* p, std::size_t bytes) {
 #if defined(__linux__)
@@ -185,17 +273,15 @@ void adviseSequential(const void* p, std::size_t bytes) {
 #endif
 }
 
+// Newlines (plus a last line without one). A plain byte count vectorizes; memchr per line pays a call per
+// row.
 std::size_t countLines(const char* b, const char* e) {
     std::size_t n = 0;
-    while (b < e) {
-        const void* nl = std::memchr(b, '\n', static_cast<std::size_t>(e - b));
-        if (!nl) {
-            ++n; // last line without newline
-            break;
-        }
+    const std::size_t len = static_cast<std::size_t>(e - b);
+    for (std::size_t i = 0; i < len; ++i)
+        n += b[i] == '\n';
+    if (len > 0 && e[-1] != '\n')
         ++n;
-        b = static_cast<const char*>(nl) + 1;
-    }
     return n;
 }
 
@@ -455,6 +541,7 @@ std::variant<GyroLog, LogError> readGyroLog(const std::string& pathIn, const Rea
     }
     log.samples.reserve(totalLines);
     adviseHugePages(log.samples.data(), totalLines * sizeof(Sample));
+    prefault(log.samples.data(), totalLines * sizeof(Sample), threads);
     log.samples.resize(totalLines);
     const RowParser parser{layout};
     {
@@ -522,41 +609,38 @@ std::variant<GyroLog, LogError> readGyroLog(const std::string& pathIn, const Rea
         return lastLine;
     };
 
-    for (std::size_t i = 0; i < rows; ++i)
-        log.samples[i].seq = i;
+    if (rows != totalLines) // rows moved by the compaction: renumber
+        for (std::size_t i = 0; i < rows; ++i)
+            log.samples[i].seq = i;
     if (log.hasTime) {
         const auto& s = log.samples;
-        for (std::size_t i = 1; i < rows; ++i)
-            if (!(s[i].t_s > s[i - 1].t_s)) {
-                char buf[160];
+        const double tau0 = (s.back().t_s - s.front().t_s) / static_cast<double>(rows - 1);
+        // A dropped sample (2 tau0) or a stall must not pass; timestamp jitter of a few per cent may. The
+        // reference is the median of (up to) 4097 intervals spread over the record: one gap cannot move it.
+        // One pass checks both rules and reports the first offending row.
+        std::vector<double> dts;
+        const std::size_t stride = std::max<std::size_t>(1, (rows - 1) / 4097);
+        for (std::size_t i = 1; i < rows; i += stride)
+            dts.push_back(s[i].t_s - s[i - 1].t_s);
+        std::nth_element(dts.begin(), dts.begin() + static_cast<std::ptrdiff_t>(dts.size() / 2), dts.end());
+        const double ref = dts[dts.size() / 2];
+        const double tolerance =
+            options.allowNonUniform ? std::numeric_limits<double>::infinity() : 0.25 * ref;
+        for (std::size_t i = 1; i < rows; ++i) {
+            const double dt = s[i].t_s - s[i - 1].t_s;
+            if (dt > 0.0 && std::fabs(dt - ref) <= tolerance)
+                continue;
+            char buf[200];
+            if (!(dt > 0.0))
                 std::snprintf(buf, sizeof buf, "time does not increase (t_s %.9g after %.9g)", s[i].t_s,
                               s[i - 1].t_s);
-                return makeError(path, lineOfRow(i), buf);
-            }
-        const double tau0 = (s.back().t_s - s.front().t_s) / static_cast<double>(rows - 1);
-        if (!options.allowNonUniform) {
-            // A dropped sample (2 tau0) or a stall must not pass; timestamp jitter of a few per cent may. The
-            // reference is the median of (up to) 4097 intervals spread over the record: one gap cannot move
-            // it.
-            std::vector<double> dts;
-            const std::size_t stride = std::max<std::size_t>(1, (rows - 1) / 4097);
-            for (std::size_t i = 1; i < rows; i += stride)
-                dts.push_back(s[i].t_s - s[i - 1].t_s);
-            std::nth_element(dts.begin(), dts.begin() + static_cast<std::ptrdiff_t>(dts.size() / 2),
-                             dts.end());
-            const double ref = dts[dts.size() / 2];
-            for (std::size_t i = 1; i < rows; ++i) {
-                const double dt = s[i].t_s - s[i - 1].t_s;
-                if (std::fabs(dt - ref) > 0.25 * ref) {
-                    char buf[200];
-                    std::snprintf(
-                        buf, sizeof buf,
-                        "sampling is not uniform: interval %.6g s where the others are %.6g s (a gap or a "
-                        "stall; --allow-non-uniform uses the mean interval)",
-                        dt, ref);
-                    return makeError(path, lineOfRow(i), buf);
-                }
-            }
+            else
+                std::snprintf(
+                    buf, sizeof buf,
+                    "sampling is not uniform: interval %.6g s where the others are %.6g s (a gap or a "
+                    "stall; --allow-non-uniform uses the mean interval)",
+                    dt, ref);
+            return makeError(path, lineOfRow(i), buf);
         }
         if (options.rateHz > 0.0 && std::fabs(tau0 * options.rateHz - 1.0) > 0.01) {
             char buf[160];
