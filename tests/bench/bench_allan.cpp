@@ -114,9 +114,7 @@ void BM_StreamingPerSample100Taus(benchmark::State& state) {
         i += batch;
     }
     state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * batch));
-    state.counters["ns_per_sample"] =
-        benchmark::Counter(static_cast<double>(state.iterations() * batch),
-                           benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+    // kIsRate | kInvert of (samples * 1e-9) reads as nanoseconds per sample.
     state.counters["ns_per_sample"] =
         benchmark::Counter(static_cast<double>(state.iterations() * batch) * 1e-9,
                            benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
