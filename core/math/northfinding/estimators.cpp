@@ -273,7 +273,8 @@ HeadingEstimate estimateFit(const std::vector<PositionMean>& means, const FitOpt
     const int n = static_cast<int>(use.size());
     DriftModel drift = options.drift;
     if (drift == DriftModel::Auto)
-        drift = n >= 5 ? DriftModel::Linear : DriftModel::None;
+        drift = n >= 5 && (!options.noise || options.noise->rate_ramp_deg_per_h2 > 0.0) ? DriftModel::Linear
+                                                                                        : DriftModel::None;
     const int driftTerms = drift == DriftModel::Linear ? 1 : drift == DriftModel::Quadratic ? 2 : 0;
     const int p = 3 + driftTerms + (options.temperature_term ? 1 : 0);
     if (n < p)
@@ -316,6 +317,7 @@ HeadingEstimate estimateFit(const std::vector<PositionMean>& means, const FitOpt
     // Whitening: L^-1 with Sigma = L L^T (noise model), or diag(1 / sem).
     HeadingEstimate e;
     e.method = method;
+    double fittedFlicker = 0.0; // deg/h, when the residuals set a bias-instability level
     Eigen::MatrixXd xw;
     Eigen::VectorXd yw;
     bool haveSem = true;
@@ -345,6 +347,56 @@ HeadingEstimate estimateFit(const std::vector<PositionMean>& means, const FitOpt
         xw = w.asDiagonal() * x;
         yw = w.asDiagonal() * y;
         e.sigma_basis = "residuals";
+        // Residuals larger than the dwells' own scatter predicts mean correlated bias (bias instability).
+        // Plain chi2 inflation assumes it is white across the harmonics of the plan, but 1/f noise is
+        // strongest at the lowest one, where the heading lives: fit the flicker level B instead, so that the
+        // GLS chi2 per dof is 1 with Sigma(B) = diag(sem^2) + flicker covariance (noise_covariance.h), and
+        // use that Sigma.
+        const int dofHere = n - p;
+        bool durations = true;
+        for (int i : use)
+            durations = durations && means[i].duration_s > 0.0;
+        if (dofHere >= 3 && durations) {
+            std::vector<Interval> iv;
+            for (int i : use)
+                iv.push_back({means[i].t_mid_s - 0.5 * means[i].duration_s,
+                              means[i].t_mid_s + 0.5 * means[i].duration_s});
+            Eigen::VectorXd sem2(n);
+            for (int r = 0; r < n; ++r)
+                sem2(r) = means[use[r]].sem_dps * means[use[r]].sem_dps;
+            NoiseModel unit;
+            unit.bias_instability_deg_per_h = 1.0;
+            const Eigen::MatrixXd flickerUnit = meanCovariance(unit, iv); // scales with B^2
+            auto chi2At = [&](double b2, Eigen::MatrixXd* lOut) {
+                Eigen::MatrixXd cov = flickerUnit * b2;
+                cov.diagonal() += sem2;
+                Eigen::LLT<Eigen::MatrixXd> llt(cov);
+                const Eigen::MatrixXd xl = llt.matrixL().solve(x);
+                const Eigen::VectorXd yl = llt.matrixL().solve(y);
+                const Eigen::VectorXd bl = xl.colPivHouseholderQr().solve(yl);
+                if (lOut)
+                    *lOut = llt.matrixL();
+                return (yl - xl * bl).squaredNorm() / dofHere;
+            };
+            // Only when the excess is significant (one-sided 95 %): white noise alone would otherwise get a
+            // fitted flicker term in half of all runs and a needlessly wide interval.
+            if (chi2At(0.0, nullptr) > 1.0 + 1.645 * std::sqrt(2.0 / dofHere)) {
+                // chi2(B) falls as B grows: bisect log B (deg/h) over [1e-4, 1e4].
+                double lo = -4.0, hi = 4.0;
+                if (chi2At(std::pow(10.0, 2 * hi), nullptr) <= 1.0) {
+                    for (int it = 0; it < 40; ++it) {
+                        const double mid = 0.5 * (lo + hi);
+                        (chi2At(std::pow(10.0, 2 * mid), nullptr) > 1.0 ? lo : hi) = mid;
+                    }
+                    Eigen::MatrixXd l;
+                    chi2At(std::pow(10.0, 2 * hi), &l);
+                    xw = l.triangularView<Eigen::Lower>().solve(x);
+                    yw = l.triangularView<Eigen::Lower>().solve(y);
+                    fittedFlicker = std::pow(10.0, hi);
+                    e.sigma_basis = "residuals";
+                }
+            }
+        }
     } else {
         xw = x;
         yw = y;
@@ -374,6 +426,14 @@ HeadingEstimate estimateFit(const std::vector<PositionMean>& means, const FitOpt
                            "no dwell standard errors and no degrees of freedom left: cannot give a sigma");
         scale = e.chi2_per_dof;
         z = t975(dof);
+    } else if (fittedFlicker > 0.0) {
+        // The flicker level was chosen to make chi2 / dof = 1: its scale is estimated, so a Student t
+        // interval.
+        z = t975(dof);
+        e.diagnostics.push_back(
+            fmt("residuals exceed the white noise of the dwells: sigma uses a bias instability "
+                "of %.3g deg/h fitted to them",
+                fittedFlicker));
     } else if (dof > 0) {
         // Residual-based inflation: with the white-noise SEM, correlated bias shows up as chi2/dof > 1. With
         // a noise model, inflate only beyond its 99 % chi-square bound (a mismatch of model and data).

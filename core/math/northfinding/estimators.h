@@ -50,7 +50,11 @@ bool allFinite(const std::vector<Sample>& samples, std::string* where = nullptr)
 
 // ---- N-position least squares (the paper's sine fit, done right) ----
 enum class DriftModel {
-    Auto, // linear when there are at least 5 dwells (one degree of freedom left), else none
+    // Without a noise model: linear when there are at least 5 dwells (one degree of freedom left), else none.
+    // With a noise model: none unless the model has a rate ramp, since the model's covariance already carries
+    // the
+    // slow bias wander (a free time term costs up to 1.6x in sigma near N/S on a monotonic sweep).
+    Auto,
     None,
     Linear,    // b0 + b1 (t - t_mid)
     Quadratic, // + b2 (t - t_mid)^2

@@ -314,7 +314,8 @@ private slots:
         qInfo("fit 36x2: rms %.3f deg (limit %.3f), mean sigma %.3f, coverage %.1f %%, runs %d", st.rms,
               limit, st.meanSigma, 100.0 * st.coverage, st.runs);
         QVERIFY(std::fabs(st.rms / limit - 1.0) < 0.10);
-        QVERIFY(std::fabs(st.meanSigma / limit - 1.0) < 0.05);
+        // Residual-based sigma never goes below the dwells' white-noise value (inflation only): a little above it.
+        QVERIFY(st.meanSigma / limit > 0.98 && st.meanSigma / limit < 1.12);
         QVERIFY(st.coverage >= 0.92 && st.coverage <= 0.98);
         for (int q = 0; q < 4; ++q) {
             const double r = std::sqrt(quadrantRms[q] / quadrantN[q]);
@@ -432,7 +433,11 @@ private slots:
                 m.sem_dps = 1e-5;
             FitOptions none;
             none.drift = DriftModel::None;
-            const auto e0 = estimateFit(means, none);
+            // Without sem the fit is plain least squares (the case the D / (pi A) formula is for).
+            auto bare = means;
+            for (auto& m : bare)
+                m.sem_dps = 0.0;
+            const auto e0 = estimateFit(bare, none);
             worst = std::max(worst, std::fabs(headingError(e0.heading_deg, h)));
             FitOptions def; // Auto: linear
             const auto e1 = estimateFit(means, def);
