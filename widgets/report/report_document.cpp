@@ -240,7 +240,8 @@ void setupTable(const ReportModel& m, Html& h, Target t) {
         if (!d.port.isEmpty())
             parts << QStringLiteral("port %1").arg(esc(d.port));
         h << kvRow(d.role.isEmpty() ? QStringLiteral("Device")
-                                    : esc(d.role.left(1).toUpper() + d.role.mid(1)),
+                                    : esc(QString(d.role.left(1).toUpper() + d.role.mid(1))
+                                              .replace(QLatin1Char('_'), QLatin1Char(' '))),
                    parts.join(QStringLiteral(", ")));
     }
     h << kvRow(QStringLiteral("Sensor"), m.sensor.isEmpty() ? QStringLiteral("not recorded") : esc(m.sensor));
@@ -250,6 +251,10 @@ void setupTable(const ReportModel& m, Html& h, Target t) {
     if (!m.planSummary.isEmpty())
         plan += QStringLiteral(": ") + esc(m.planSummary);
     h << kvRow(QStringLiteral("Plan"), plan);
+    if (std::isfinite(m.trueHeading_deg))
+        h << kvRow(
+            QStringLiteral("Simulated heading"),
+            QStringLiteral("%1° (the truth of this simulated run)").arg(formatHeading(m.trueHeading_deg)));
     h << kvRow(QStringLiteral("Duration"), durationText(m.duration_s));
     h << kvRow(
         QStringLiteral("Sample rate"),
@@ -290,6 +295,11 @@ void diagnostics(const ReportModel& m, Html& h) {
         h << QStringLiteral(
             "<li>The amplitude exceeds the Earth rate: no latitude is implied (check the scale "
             "factor).</li>");
+    if (std::isfinite(m.trueHeading_deg) && e.valid) {
+        const double err = std::remainder(e.heading_deg - m.trueHeading_deg, 360.0);
+        h << QStringLiteral("<li>Simulated run: the heading error is %1° = %2 σ.</li>")
+                 .arg(QString::number(err, 'f', 2), QString::number(err / e.sigma_deg, 'f', 2));
+    }
     if (std::isfinite(e.bias_dps))
         h << QStringLiteral("<li>Fitted bias %1 deg/h.</li>").arg(dph(e.bias_dps));
     for (const std::string& d : e.diagnostics)
@@ -469,11 +479,17 @@ public:
     }
     void drawObject(QPainter* painter, const QRectF& rect, QTextDocument*, int,
                     const QTextFormat& f) override {
+        // The layout also asks for objects whose block starts on the previous page, and QCustomPlot replaces
+        // the painter's clip: draw a plot only on the page it lies on.
+        if (rect.top() < page_.top() - 1.0 || rect.bottom() > page_.bottom() + 1.0)
+            return;
         paintPlot(plots_[size_t(f.intProperty(plotIndexProperty))], painter, rect);
     }
+    void setPage(const QRectF& page) { page_ = page; }
 
 private:
     const std::vector<ReportPlot>& plots_;
+    QRectF page_;
 };
 
 bool renderPdf(const ReportModel& m, const std::vector<ReportPlot>& plots, PageSize size, QIODevice* out,
@@ -504,7 +520,6 @@ bool renderPdf(const ReportModel& m, const std::vector<ReportPlot>& plots, PageS
     doc.setDocumentMargin(0);
     PlotObject handler(plots);
     doc.documentLayout()->registerHandler(plotObjectType, &handler);
-    doc.setPageSize(body);
     doc.setHtml(buildHtml(m, plots, Target::Print));
     for (size_t i = 0; i < plots.size(); ++i) {
         QTextCursor c = doc.find(QStringLiteral("@@NSPLOT%1@@").arg(i));
@@ -516,6 +531,10 @@ bool renderPdf(const ReportModel& m, const std::vector<ReportPlot>& plots, PageS
         f.setProperty(plotWidthProperty, body.width() - 2.0);
         c.insertText(QString(QChar::ObjectReplacementCharacter), f);
     }
+    // Laid out once, on the page size, after the edits: incremental relayout after growing the plot objects
+    // left the blocks after a page-spanning table with no lines (Qt 6.4), so they were never drawn.
+    doc.setPageSize(body);
+    doc.markContentsDirty(0, doc.characterCount());
     const int pages = doc.pageCount();
     QFont footFont = font;
     footFont.setPointSizeF(8);
@@ -526,6 +545,7 @@ bool renderPdf(const ReportModel& m, const std::vector<ReportPlot>& plots, PageS
         }
         painter.save();
         painter.translate(0, -i * body.height());
+        handler.setPage(QRectF(0, i * body.height(), body.width(), body.height()));
         doc.drawContents(&painter, QRectF(0, i * body.height(), body.width(), body.height()));
         painter.restore();
         const double y = body.height() + 8.0;
@@ -645,8 +665,12 @@ QByteArray buildJson(const ReportModel& m) {
     if (const MethodResult* r = m.primaryResult())
         top = r->json;
     QJsonArray methods;
-    for (const MethodResult& mr : m.methods)
-        methods.append(mr.json);
+    for (const MethodResult& mr : m.methods) {
+        QJsonObject o = mr.json;
+        o.insert(QStringLiteral("source"),
+                 mr.recorded ? QStringLiteral("session.json") : QStringLiteral("recomputed"));
+        methods.append(o);
+    }
     top.insert(QStringLiteral("methods"), methods);
     top.insert(QStringLiteral("session_id"), m.sessionId);
     top.insert(QStringLiteral("latitude_deg"), jnum(m.latitude_deg));

@@ -1,16 +1,30 @@
 #include "widgets/report/report_model.h"
 
+#include "core/experiment/event.h"
+#include "core/math/allan/allan.h"
+#include "core/math/allan/noise_fit.h"
+#include "core/math/filter/heading_kalman.h"
+#include "core/math/filter/paper_rate_filter.h"
+#include "core/math/noise/sensor_spec.h"
+#include "core/math/northfinding/estimators.h"
+#include "core/math/northfinding/planner.h"
 #include "core/math/units.h"
+#include "core/recording/estimate_json.h"
+#include "core/recording/gyro_log.h"
+#include "core/recording/session_reader.h"
+#include "core/recording/session_writer.h"
 
+#include <QDateTime>
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
-#include <QRegularExpression>
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <variant>
 
 namespace northseek::report {
 
@@ -125,97 +139,30 @@ std::vector<QJsonObject> resultObjects(const QJsonValue& results) {
     return out;
 }
 
-// A minimal RFC 4180 line splitter: events.csv messages may hold commas inside quotes.
-QStringList splitCsvLine(const QString& line) {
-    QStringList out;
-    QString cur;
-    bool quoted = false;
-    for (int i = 0; i < line.size(); ++i) {
-        const QChar ch = line[i];
-        if (quoted) {
-            if (ch == QLatin1Char('"')) {
-                if (i + 1 < line.size() && line[i + 1] == QLatin1Char('"')) {
-                    cur += ch;
-                    ++i;
-                } else {
-                    quoted = false;
-                }
-            } else {
-                cur += ch;
-            }
-        } else if (ch == QLatin1Char('"')) {
-            quoted = true;
-        } else if (ch == QLatin1Char(',')) {
-            out << cur;
-            cur.clear();
-        } else {
-            cur += ch;
-        }
-    }
-    out << cur;
-    return out;
-}
-
-void readEvents(const QString& path, ReportModel* m) {
-    QFile f(path);
-    if (!f.exists()) {
+void readEvents(const QString& dir, ReportModel* m) {
+    if (!QFileInfo::exists(QDir(dir).filePath(QLatin1String(recording::kEventsCsv)))) {
         m->notesForReader << QStringLiteral("The session has no events.csv.");
         return;
     }
-    if (!f.open(QIODevice::ReadOnly | QIODevice::Text)) {
-        m->notesForReader << QStringLiteral("events.csv could not be read: %1.").arg(f.errorString());
+    QVector<experiment::Event> events;
+    QString error;
+    if (!recording::readSessionEvents(dir, &events, &error)) {
+        m->notesForReader << QStringLiteral("The event log could not be read: %1").arg(error);
         return;
     }
-    QStringList header;
-    int colT = -1, colWall = -1, colKind = -1, colMsg = -1, colState = -1;
-    static const QRegularExpression faultRe(
-        QStringLiteral("fault|error|fail|hang|disconnect|lost|timeout|timed out|stall|corrupt|abort"),
-        QRegularExpression::CaseInsensitiveOption);
-    static const QRegularExpression recoveryRe(QStringLiteral("recover|reconnect|resum|repeat|retry|restor"),
-                                               QRegularExpression::CaseInsensitiveOption);
-    while (!f.atEnd()) {
-        const QString line = QString::fromUtf8(f.readLine()).trimmed();
-        if (line.isEmpty() || line.startsWith(QLatin1Char('#')))
-            continue;
-        const QStringList cols = splitCsvLine(line);
-        if (header.isEmpty()) {
-            header = cols;
-            for (int i = 0; i < header.size(); ++i) {
-                const QString h = header[i].trimmed().toLower();
-                if (colT < 0 && (h == QLatin1String("t_s") || h == QLatin1String("device_t_s") ||
-                                 h == QLatin1String("time_s")))
-                    colT = i;
-                else if (colWall < 0 && (h.startsWith(QLatin1String("wall")) || h == QLatin1String("utc") ||
-                                         h == QLatin1String("timestamp") || h == QLatin1String("time")))
-                    colWall = i;
-                else if (colKind < 0 && (h == QLatin1String("kind") || h == QLatin1String("type") ||
-                                         h == QLatin1String("event")))
-                    colKind = i;
-                else if (colState < 0 && h == QLatin1String("state"))
-                    colState = i;
-                else if (colMsg < 0 && (h == QLatin1String("message") || h == QLatin1String("detail") ||
-                                        h == QLatin1String("details") || h == QLatin1String("text")))
-                    colMsg = i;
-            }
-            continue;
-        }
-        auto col = [&](int i) { return i >= 0 && i < cols.size() ? cols[i].trimmed() : QString(); };
-        EventRow e;
-        bool ok = false;
-        const double t = col(colT).toDouble(&ok);
-        e.t_s = ok ? t : nan;
-        e.wall = col(colWall);
-        e.kind = col(colKind);
-        e.message = col(colMsg);
-        if (colState >= 0 && !col(colState).isEmpty())
-            e.message =
-                e.message.isEmpty() ? col(colState) : col(colState) + QStringLiteral(": ") + e.message;
-        if (colMsg < 0 && colKind < 0)
-            e.message = line;
-        const QString all = e.kind + QLatin1Char(' ') + e.message;
-        e.recovery = all.contains(recoveryRe);
-        e.fault = !e.recovery && all.contains(faultRe);
-        m->events.push_back(e);
+    for (const experiment::Event& e : events) {
+        EventRow r;
+        r.t_s = e.t_s;
+        r.wall = e.host_ms > 0
+                     ? QDateTime::fromMSecsSinceEpoch(e.host_ms, Qt::UTC).toString(QStringLiteral("HH:mm:ss"))
+                     : QString();
+        r.kind = e.kind;
+        r.message = e.message;
+        if (e.position >= 0)
+            r.message = QStringLiteral("position %1: %2").arg(e.position).arg(e.message);
+        r.fault = e.kind == QLatin1String("fault") || e.kind == QLatin1String("error");
+        r.recovery = e.kind == QLatin1String("recovery");
+        m->events.push_back(r);
     }
 }
 
@@ -226,7 +173,8 @@ void readSession(const QJsonObject& s, ReportModel* m) {
     m->startTime = pickString(s, {"start_time", "start", "started", "started_at", "start_utc"});
     m->endTime = pickString(s, {"end_time", "end", "ended", "ended_at", "end_utc"});
     m->notes = pickString(s, {"notes", "operator_notes", "note"});
-    m->softwareVersion = pickString(s, {"software_version", "software", "version"});
+    m->softwareVersion = pickString(s, {"software", "software_version", "version"});
+    m->trueHeading_deg = pickNumber(s, {"simulated_heading_deg"});
     m->latitude_deg = pickNumber(s, {"latitude_deg", "latitude"});
 
     const QJsonValue sensor = pick(s, {"sensor", "sensor_preset"});
@@ -284,6 +232,14 @@ void readSession(const QJsonObject& s, ReportModel* m) {
             d.identity = pickString(o, {"identity", "serial", "id", "firmware"});
             d.port = pickString(o, {"port", "path"});
             d.protocol = pickString(o, {"protocol"});
+            // Whatever else identifies the device (a simulated bench has a seed and a sensor, not a serial).
+            if (d.model.isEmpty() && d.identity.isEmpty()) {
+                QStringList rest;
+                for (auto it = o.constBegin(); it != o.constEnd(); ++it)
+                    if (!it->isObject() && !it->isArray())
+                        rest << QStringLiteral("%1 %2").arg(it.key(), it->toVariant().toString());
+                d.identity = rest.join(QStringLiteral(", "));
+            }
         } else {
             d.identity = v.toVariant().toString();
         }
@@ -326,6 +282,221 @@ void readSession(const QJsonObject& s, ReportModel* m) {
             m->primary = int(i);
 }
 
+// Samples through the one gyro log reader (it understands session folders).
+void readSamples(const QString& dir, ReportModel* m, const Progress& progress) {
+    recording::ReadOptions ro;
+    ro.allowNonUniform = true; // a fault pause leaves a gap; the report still shows the rest
+    if (progress)
+        ro.progress = [&](double f) { progress(0.1 + 0.3 * f, QStringLiteral("reading samples")); };
+    auto result = recording::readGyroLog(dir.toStdString(), ro);
+    if (const auto* err = std::get_if<recording::LogError>(&result)) {
+        m->notesForReader
+            << QStringLiteral("The samples could not be read: %1").arg(QString::fromStdString(err->message));
+        return;
+    }
+    recording::GyroLog& log = std::get<recording::GyroLog>(result);
+    m->samples = std::move(log.samples);
+    m->hasTable = log.hasTable;
+    m->tau0_s = log.tau0_s;
+    if (!m->samples.empty())
+        m->duration_s = m->samples.back().t_s - m->samples.front().t_s + m->tau0_s;
+    if (!std::isfinite(m->latitude_deg))
+        m->latitude_deg = recording::metadataNumber(log, "latitude_deg");
+    if (!std::isfinite(m->trueHeading_deg))
+        m->trueHeading_deg = recording::metadataNumber(log, "simulated_heading_deg");
+    if (m->sensor.isEmpty()) {
+        const auto it = log.metadata.find("sensor");
+        if (it != log.metadata.end())
+            m->sensor = QString::fromStdString(it->second);
+    }
+}
+
+// The paper's filter (Liu et al. 2014 eq. 3-6, corrected) over the raw rate, as the live view shows it.
+void filterRate(ReportModel* m) {
+    if (m->samples.empty())
+        return;
+    filter::PaperRateFilter::Options o;
+    o.initial_rate_dps = m->samples.front().rate_dps;
+    filter::PaperRateFilter f(o);
+    m->filteredRate.reserve(m->samples.size());
+    for (const Sample& s : m->samples)
+        m->filteredRate.push_back(std::isfinite(s.rate_dps) ? f.update(s.rate_dps) : nan);
+    m->filterName = QStringLiteral("paper filter (eq. 3-6)");
+}
+
+// Allan deviation: of the whole record for a static session; for a position session of the dwell samples with
+// each dwell's mean removed (Earth rate and bias differ per position), up to a third of the shortest dwell,
+// where removing the mean does not yet bias the curve much.
+void computeAllan(ReportModel* m) {
+    AllanSummary& a = m->allan;
+    if (m->samples.empty() || !(m->tau0_s > 0)) {
+        a.message = QStringLiteral("no samples");
+        return;
+    }
+    std::vector<double> rates;
+    rates.reserve(m->samples.size());
+    long shortest = std::numeric_limits<long>::max();
+    if (m->isStatic) {
+        for (const Sample& s : m->samples)
+            if (std::isfinite(s.rate_dps) && s.phase != Phase::Move)
+                rates.push_back(s.rate_dps);
+        shortest = long(rates.size());
+    } else {
+        size_t i = 0;
+        const size_t n = m->samples.size();
+        while (i < n) {
+            if (m->samples[i].phase != Phase::Dwell) {
+                ++i;
+                continue;
+            }
+            size_t j = i;
+            double sum = 0.0;
+            while (j < n && m->samples[j].phase == Phase::Dwell &&
+                   m->samples[j].position == m->samples[i].position) {
+                sum += m->samples[j].rate_dps;
+                ++j;
+            }
+            const double mean = sum / double(j - i);
+            for (size_t k = i; k < j; ++k)
+                rates.push_back(m->samples[k].rate_dps - mean);
+            shortest = std::min(shortest, long(j - i));
+            i = j;
+        }
+    }
+    long maxM = allan::maxClusterSize(allan::Deviation::OADEV, rates.size());
+    if (!m->isStatic)
+        maxM = std::min(maxM, shortest / 3);
+    if (maxM < 2) {
+        a.message = QStringLiteral("too few samples for an Allan deviation (%1)").arg(rates.size());
+        return;
+    }
+    const allan::AllanCurve curve = allan::oadev(rates, m->tau0_s, allan::logGrid(maxM, 40));
+    if (curve.empty()) {
+        a.message = QStringLiteral("the Allan deviation is not defined for these samples");
+        return;
+    }
+    a.ok = true;
+    a.tau = curve.tau;
+    a.dev = curve.dev;
+    a.ciLow = curve.ciLow;
+    a.ciHigh = curve.ciHigh;
+    a.confidenceLevel = curve.confidenceLevel;
+    a.samplesUsed = double(curve.samples);
+    const allan::NoiseFit fit = allan::fitNoiseModel(curve);
+    a.fitOk = fit.ok;
+    a.message = QString::fromStdString(fit.message);
+    if (fit.ok) {
+        a.model = fit.model;
+        a.sigma = fit.sigma;
+        a.fittedDev = fit.fittedDev;
+        a.chi2PerDof = fit.chi2PerDof;
+    }
+    if (!m->isStatic)
+        a.message = (a.message.isEmpty() ? QString() : a.message + QLatin1Char(' ')) +
+                    QStringLiteral(
+                        "Dwell samples with each dwell's mean removed, up to a third of the shortest dwell.");
+}
+
+// The noise model the planner's prediction is drawn with: this session's Allan fit, else the sensor preset.
+std::optional<NoiseModel> predictionNoise(const ReportModel& m) {
+    if (m.allan.fitOk && m.allan.model.arw_deg_per_sqrt_h > 0)
+        return m.allan.model;
+    if (const auto spec = sensorPreset(m.sensor.toStdString()))
+        return spec->noise;
+    return std::nullopt;
+}
+
+// Every method on the same samples. Recorded results (session.json) stay what the report shows; a recomputed
+// method is added when the session did not record it, and a disagreement is pointed out.
+void recomputeMethods(ReportModel* m) {
+    if (m->samples.empty() || m->isStatic || !m->hasTable)
+        return;
+    std::vector<HeadingEstimate> computed;
+    const double lat = m->latitude_deg;
+    const bool continuous = m->planScheme == QLatin1String("continuous");
+    if (continuous) {
+        northfinding::ContinuousOptions co;
+        co.latitude_deg = lat;
+        computed.push_back(northfinding::estimateContinuous(m->samples, co));
+    } else {
+        const std::vector<PositionMean> means = northfinding::positionMeans(m->samples);
+        northfinding::FitOptions fo;
+        fo.latitude_deg = lat;
+        computed.push_back(northfinding::estimateFit(means, fo));
+        computed.push_back(northfinding::estimateFourPosition(means, lat));
+        computed.push_back(northfinding::estimateTwoPosition(means, lat));
+    }
+    if (const auto noise = predictionNoise(*m); noise && std::isfinite(lat)) {
+        filter::HeadingKalman::Options ko;
+        ko.latitude_deg = lat;
+        ko.noise = *noise;
+        ko.sample_interval_s = m->tau0_s;
+        const std::vector<char> mask = northfinding::dwellMask(m->samples);
+        computed.push_back(filter::HeadingKalman::smooth(m->samples, ko, 1.0, &mask).estimate);
+        computed.back().method = "kalman";
+    }
+    for (HeadingEstimate& e : computed) {
+        const auto same = std::find_if(m->methods.begin(), m->methods.end(),
+                                       [&](const MethodResult& r) { return r.estimate.method == e.method; });
+        if (same != m->methods.end()) {
+            const HeadingEstimate& rec = same->estimate;
+            if (rec.valid && e.valid) {
+                const double d = std::remainder(rec.heading_deg - e.heading_deg, 360.0);
+                if (std::abs(d) > 0.01 + 0.1 * rec.sigma_deg)
+                    m->notesForReader
+                        << QStringLiteral("Re-analysis of samples.csv with %1 gives %2° ± %3°, the "
+                                          "session recorded %4° ± %5°.")
+                               .arg(QString::fromStdString(e.method), formatHeading(e.heading_deg),
+                                    formatSigma(e.sigma_deg), formatHeading(rec.heading_deg),
+                                    formatSigma(rec.sigma_deg));
+            }
+            continue;
+        }
+        MethodResult mr;
+        mr.estimate = e;
+        mr.json = recording::headingEstimateToJson(e);
+        mr.recorded = false;
+        m->methods.push_back(std::move(mr));
+    }
+}
+
+// Heading after each position (fit on the positions so far) against the planner's prediction for the same
+// plan.
+void computeConvergence(ReportModel* m) {
+    if (m->samples.empty() || m->isStatic || !m->hasTable || m->planScheme == QLatin1String("continuous"))
+        return;
+    const std::vector<PositionMean> means = northfinding::positionMeans(m->samples);
+    if (means.size() < 3)
+        return;
+    const double t0 = m->samples.front().t_s;
+    northfinding::FitOptions fo;
+    fo.latitude_deg = m->latitude_deg;
+    const auto noise = predictionNoise(*m);
+    northfinding::SchemeParameters sp;
+    sp.scheme = means.size() == 4 ? northfinding::Scheme::FourPosition : northfinding::Scheme::NPosition;
+    const double sweeps =
+        std::max(1.0, pickNumber(m->session.value(QLatin1String("plan")).toObject(), {"sweeps"}));
+    sp.sweeps = std::isfinite(sweeps) ? int(sweeps) : 1;
+    sp.positions = std::max(3, int(means.size()) / sp.sweeps);
+    double dwellTotal = 0.0;
+    for (const PositionMean& p : means)
+        dwellTotal += p.duration_s;
+    sp.overhead_s = std::max(0.0, (m->duration_s - dwellTotal) / double(means.size()));
+    for (size_t k = 3; k <= means.size(); ++k) {
+        const std::vector<PositionMean> first(means.begin(), means.begin() + long(k));
+        const HeadingEstimate e = northfinding::estimateFit(first, fo);
+        ConvergencePoint c;
+        c.t_s = means[k - 1].t_mid_s + 0.5 * means[k - 1].duration_s - t0;
+        if (e.valid) {
+            c.heading_deg = e.heading_deg;
+            c.sigma_deg = e.sigma_deg;
+        }
+        if (noise && std::isfinite(m->latitude_deg))
+            c.predicted_sigma_deg = northfinding::predictSigmaDeg(sp, *noise, m->latitude_deg, c.t_s);
+        m->convergence.push_back(c);
+    }
+}
+
 } // namespace
 
 bool loadReportModel(const QString& sessionDir, ReportModel* m, QString* error, const Progress& progress) {
@@ -348,31 +519,51 @@ bool loadReportModel(const QString& sessionDir, ReportModel* m, QString* error, 
     m->dir = dirInfo.absoluteFilePath();
     const QDir dir(m->dir);
     report(0.0, QStringLiteral("reading session.json"));
-    QFile sf(dir.filePath(QStringLiteral("session.json")));
-    if (!sf.exists())
+    if (!dir.exists(QLatin1String(recording::kSessionJson)))
         return failWith(QStringLiteral("no session.json in %1 (not a session folder?)").arg(sessionDir));
-    if (!sf.open(QIODevice::ReadOnly))
-        return failWith(QStringLiteral("cannot read %1: %2").arg(sf.fileName(), sf.errorString()));
-    QJsonParseError pe{};
-    const QJsonDocument doc = QJsonDocument::fromJson(sf.readAll(), &pe);
-    if (pe.error != QJsonParseError::NoError)
-        return failWith(QStringLiteral("%1: invalid JSON at offset %2: %3")
-                            .arg(sf.fileName())
-                            .arg(pe.offset)
-                            .arg(pe.errorString()));
-    if (!doc.isObject())
-        return failWith(QStringLiteral("%1: expected a JSON object").arg(sf.fileName()));
-    m->session = doc.object();
+    recording::SessionInfo info;
+    QString readError;
+    if (!recording::readSessionInfo(m->dir, &info, &readError))
+        return failWith(readError);
+    m->session = info.json;
     readSession(m->session, m);
+    if (info.state == QLatin1String("running"))
+        m->notesForReader << QStringLiteral(
+            "session.json still says \"running\": the recording did not close "
+            "(crash or still in progress); the report shows what is there.");
 
-    report(0.1, QStringLiteral("reading events.csv"));
-    readEvents(dir.filePath(QStringLiteral("events.csv")), m);
+    report(0.05, QStringLiteral("reading events.csv"));
+    readEvents(m->dir, m);
+    readSamples(m->dir, m, progress);
 
     const QString scheme = m->planScheme.toLower();
-    m->isStatic = scheme == QLatin1String("static") || (m->methods.empty() && !m->hasTable);
+    bool tableMoves = false;
+    for (const Sample& s : m->samples)
+        if (std::isfinite(s.table_deg) && s.table_deg != m->samples.front().table_deg) {
+            tableMoves = true;
+            break;
+        }
+    m->isStatic =
+        scheme == QLatin1String("static") || (scheme.isEmpty() && m->methods.empty() && !tableMoves);
     if (m->title.isEmpty())
         m->title = m->isStatic ? QStringLiteral("Gyro noise characterization")
                                : QStringLiteral("North-finding report");
+
+    report(0.4, QStringLiteral("filtering the rate"));
+    filterRate(m);
+    report(0.45, QStringLiteral("Allan deviation"));
+    computeAllan(m);
+    report(0.7, QStringLiteral("comparing methods"));
+    recomputeMethods(m);
+    if (m->primary < 0)
+        for (size_t i = 0; i < m->methods.size() && m->primary < 0; ++i)
+            if (m->methods[i].estimate.valid && m->methods[i].estimate.method == "fit")
+                m->primary = int(i);
+    for (size_t i = 0; i < m->methods.size() && m->primary < 0 && !m->isStatic; ++i)
+        if (m->methods[i].estimate.valid)
+            m->primary = int(i);
+    report(0.85, QStringLiteral("heading convergence"));
+    computeConvergence(m);
     report(1.0, QStringLiteral("session read"));
     return true;
 }

@@ -60,7 +60,8 @@ struct ReportModel {
     QString dir, sessionId, title, startTime, endTime, notes, softwareVersion, sensor;
     QString planName, planScheme, planSummary;
     double latitude_deg = nan;
-    QJsonObject session; // session.json as read
+    double trueHeading_deg = nan; // a simulated session knows the truth
+    QJsonObject session;          // session.json as read
     std::vector<DeviceRow> devices;
     std::vector<MethodResult> methods;
     int primary = -1; // index into methods of the headline result; -1: none (static session)

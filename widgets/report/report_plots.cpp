@@ -1,5 +1,10 @@
 #include "widgets/report/report_plots.h"
 
+#include "widgets/plots/allan_plot.h"
+#include "widgets/plots/heading_convergence_plot.h"
+#include "widgets/plots/rate_angle_plot.h"
+#include "widgets/plots/rate_time_plot.h"
+
 #include <QBuffer>
 #include <QFile>
 #include <QImage>
@@ -9,11 +14,99 @@
 #include <QSaveFile>
 #include <QSvgGenerator>
 
+#include <cmath>
+#include <memory>
+
 namespace northseek::report {
 
-std::vector<ReportPlot> buildPlots(const ReportModel& model) {
-    Q_UNUSED(model);
-    return {};
+namespace {
+
+// The GUI's own plot widgets, never shown, in the light scheme (paper is white), drawn as vectors on request.
+template <class W> std::shared_ptr<W> makePlot() {
+    auto w = std::make_shared<W>();
+    w->setColorScheme(widgets::PlotScheme::Light);
+    return w;
+}
+
+template <class W> std::function<void(QPainter*, const QRectF&)> painterFor(std::shared_ptr<W> w) {
+    return [w](QPainter* p, const QRectF& r) { w->renderTo(*p, r); };
+}
+
+} // namespace
+
+std::vector<ReportPlot> buildPlots(const ReportModel& m) {
+    std::vector<ReportPlot> out;
+    if (!m.samples.empty()) {
+        auto w = makePlot<widgets::RateTimePlot>();
+        w->appendSamples(m.samples, m.filteredRate);
+        w->setTableAngleVisible(m.hasTable && !m.isStatic);
+        w->setPhasesVisible(!m.isStatic);
+        out.push_back({QStringLiteral("rate_time"), QStringLiteral("Rate versus time"),
+                       QStringLiteral("Raw gyro rate and the rate after the paper's filter (%1)%2.")
+                           .arg(m.filterName.isEmpty() ? QStringLiteral("none") : m.filterName,
+                                m.isStatic ? QString()
+                                           : QStringLiteral("; table angle on the right axis, move / settle "
+                                                            "/ dwell phases shaded")),
+                       0.5, painterFor(w)});
+    }
+    const MethodResult* r = m.primaryResult();
+    if (r && !r->estimate.positions.empty()) {
+        auto w = makePlot<widgets::RateAnglePlot>();
+        w->setEstimate(r->estimate);
+        w->appendRawSamples(m.samples);
+        w->setRawPointsVisible(!m.samples.empty());
+        out.push_back({QStringLiteral("rate_angle"), QStringLiteral("Rate versus table angle"),
+                       QStringLiteral("Per-position means (95 % error bars) against the fitted sinusoid "
+                                      "w = A cos(ψ + θ) + b of the %1 method; residuals below.")
+                           .arg(QString::fromStdString(r->estimate.method)),
+                       0.7, painterFor(w)});
+    }
+    if (m.allan.ok) {
+        auto w = makePlot<widgets::AllanPlot>();
+        w->setDeviationName(m.allan.deviation.toUpper());
+        w->setCurve(m.allan.tau, m.allan.dev, m.allan.ciLow, m.allan.ciHigh);
+        if (m.allan.fitOk)
+            w->setNoiseModel(m.allan.model);
+        out.push_back({QStringLiteral("allan"), QStringLiteral("Allan deviation"),
+                       QStringLiteral("%1 with its %2 % confidence interval%3.")
+                           .arg(m.allan.deviation.toUpper())
+                           .arg(m.allan.confidenceLevel * 100.0, 0, 'f', 1)
+                           .arg(m.allan.fitOk ? QStringLiteral(", the fitted noise model and its terms")
+                                              : QStringLiteral(" (no noise model could be fitted)")),
+                       0.62, painterFor(w)});
+    }
+    if (!m.convergence.empty()) {
+        auto w = makePlot<widgets::HeadingConvergencePlot>();
+        std::vector<double> t, predicted;
+        for (const ConvergencePoint& c : m.convergence) {
+            if (std::isfinite(c.heading_deg)) {
+                HeadingEstimate e;
+                e.method = "fit";
+                e.valid = true;
+                e.heading_deg = c.heading_deg;
+                e.sigma_deg = c.sigma_deg;
+                w->appendEstimate(c.t_s, e);
+            }
+            if (std::isfinite(c.predicted_sigma_deg)) {
+                t.push_back(c.t_s);
+                predicted.push_back(c.predicted_sigma_deg);
+            }
+        }
+        w->setPredictedSigma(t, predicted);
+        const double target = m.session.value(QLatin1String("plan"))
+                                  .toObject()
+                                  .value(QLatin1String("target_sigma_deg"))
+                                  .toDouble(0.0);
+        w->setTargetSigma(target);
+        w->setTrueHeading(m.trueHeading_deg);
+        out.push_back(
+            {QStringLiteral("convergence"), QStringLiteral("Heading convergence"),
+             QStringLiteral("Heading ± 1σ from the positions so far (fit), and σ against the planner's "
+                            "prediction for this plan%1.")
+                 .arg(predicted.empty() ? QStringLiteral(" (no noise model for a prediction)") : QString()),
+             0.62, painterFor(w)});
+    }
+    return out;
 }
 
 void paintPlot(const ReportPlot& plot, QPainter* painter, const QRectF& rect) {
