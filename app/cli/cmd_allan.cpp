@@ -201,6 +201,14 @@ int runAllan(const QStringList& args) {
         f.insert(QStringLiteral("fitted_on"),
                  QString::fromLatin1(allan::deviationName(fitCurve.kind).data()));
         f.insert(QStringLiteral("chi2_per_dof"), num(fit.chi2PerDof));
+        // Terms the non-negative fit kept; for the others "noise" is 0 and "noise_sigma" a 1-sigma upper
+        // limit.
+        QJsonObject active;
+        const char* keys[] = {"quantization_deg", "arw_deg_per_sqrt_h", "bias_instability_deg_per_h",
+                              "rrw_deg_per_h_per_sqrt_h", "rate_ramp_deg_per_h2"};
+        for (int n = 0; n < allan::termCount; ++n)
+            active.insert(QLatin1String(keys[n]), fit.active[static_cast<std::size_t>(n)]);
+        f.insert(QStringLiteral("active"), active);
         f.insert(QStringLiteral("tau_s"), array(fit.tau));
         f.insert(QStringLiteral("dev"), array(fit.fittedDev));
         QJsonObject readouts;
@@ -243,20 +251,29 @@ int runAllan(const QStringList& args) {
     if (!fit.ok) {
         text += QStringLiteral("  not available: %1\n").arg(QString::fromStdString(fit.message));
     } else {
-        auto row = [&](const char* name, double v, double s, const char* unit) {
-            text += QStringLiteral("  %1 %2 +- %3 %4\n")
-                        .arg(QString::fromLatin1(name), -22)
-                        .arg(fmt(v))
-                        .arg(fmt(s))
-                        .arg(QString::fromLatin1(unit));
+        auto row = [&](allan::Term term, const char* name, double v, double s, const char* unit) {
+            if (fit.active[static_cast<std::size_t>(term)])
+                text += QStringLiteral("  %1 %2 +- %3 %4\n")
+                            .arg(QString::fromLatin1(name), -22)
+                            .arg(fmt(v))
+                            .arg(fmt(s))
+                            .arg(QString::fromLatin1(unit));
+            else // the non-negative fit set it to zero: say what the data can exclude
+                text += QStringLiteral("  %1 not resolved (below %2 %3 at 1 sigma)\n")
+                            .arg(QString::fromLatin1(name), -22)
+                            .arg(fmt(s))
+                            .arg(QString::fromLatin1(unit));
         };
-        row("quantization Q", fit.model.quantization_deg, fit.sigma.quantization_deg, "deg");
-        row("angle random walk N", fit.model.arw_deg_per_sqrt_h, fit.sigma.arw_deg_per_sqrt_h, "deg/sqrt(h)");
-        row("bias instability B", fit.model.bias_instability_deg_per_h, fit.sigma.bias_instability_deg_per_h,
-            "deg/h");
-        row("rate random walk K", fit.model.rrw_deg_per_h_per_sqrt_h, fit.sigma.rrw_deg_per_h_per_sqrt_h,
-            "deg/h/sqrt(h)");
-        row("rate ramp R", fit.model.rate_ramp_deg_per_h2, fit.sigma.rate_ramp_deg_per_h2, "deg/h^2");
+        row(allan::Quantization, "quantization Q", fit.model.quantization_deg, fit.sigma.quantization_deg,
+            "deg");
+        row(allan::AngleRandomWalk, "angle random walk N", fit.model.arw_deg_per_sqrt_h,
+            fit.sigma.arw_deg_per_sqrt_h, "deg/sqrt(h)");
+        row(allan::BiasInstability, "bias instability B", fit.model.bias_instability_deg_per_h,
+            fit.sigma.bias_instability_deg_per_h, "deg/h");
+        row(allan::RateRandomWalk, "rate random walk K", fit.model.rrw_deg_per_h_per_sqrt_h,
+            fit.sigma.rrw_deg_per_h_per_sqrt_h, "deg/h/sqrt(h)");
+        row(allan::RateRamp, "rate ramp R", fit.model.rate_ramp_deg_per_h2, fit.sigma.rate_ramp_deg_per_h2,
+            "deg/h^2");
         text += QStringLiteral("  (chi2/dof %1)\n").arg(fit.chi2PerDof, 0, 'g', 3);
     }
     printOut(text);
