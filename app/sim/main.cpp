@@ -131,6 +131,9 @@ int main(int argc, char** argv) {
     }
     o.sensor = *sensor;
 
+    // Before the paths are printed: whoever reads them may signal us at once.
+    std::signal(SIGINT, onSignal);
+    std::signal(SIGTERM, onSignal);
     northseek::emulators::SimulatedBench bench(o);
     if (!bench.start(&error)) {
         std::fprintf(stderr, "northseek-sim: %s\n", error.toLocal8Bit().constData());
@@ -157,8 +160,6 @@ int main(int argc, char** argv) {
     std::printf("%s\n", QJsonDocument(info).toJson(QJsonDocument::Compact).constData());
     std::fflush(stdout);
 
-    std::signal(SIGINT, onSignal);
-    std::signal(SIGTERM, onSignal);
     QObject::connect(&bench, &northseek::emulators::SimulatedBench::finished, &app, &QCoreApplication::quit);
     QTimer signalPoll;
     QObject::connect(&signalPoll, &QTimer::timeout, &app, [&] {

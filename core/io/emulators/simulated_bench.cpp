@@ -26,8 +26,8 @@ namespace northseek::emulators {
 
 namespace {
 
-constexpr int highWater = 64 * 1024;   // bytes queued for a port before the clock waits for the reader
-constexpr double stalledReaderS = 0.5; // wall seconds a reader may stall before its backlog is discarded
+constexpr int highWater = 64 * 1024;  // bytes queued for a port before the clock waits for the reader
+constexpr double absentReaderS = 2.0; // wall seconds without a byte read before a host counts as absent
 
 struct Pty {
     int master = -1;
@@ -54,7 +54,7 @@ struct Pty {
         }
         lastPending = pending;
         writtenSinceCheck = 0;
-        return everConsumed && std::chrono::duration<double>(now - lastConsumed).count() < 0.25;
+        return everConsumed && std::chrono::duration<double>(now - lastConsumed).count() < absentReaderS;
     }
 
     bool open(QString* error) {
@@ -356,8 +356,7 @@ struct SimulatedBench::Impl {
         using clock = std::chrono::steady_clock;
         auto anchorWall = clock::now();
         double anchorSim = 0.0;
-        clock::time_point blockedSince{};
-        bool blocked = false, gyroReading = false;
+        bool gyroReading = false;
         while (running.load()) {
             // Host bytes are handled at the current simulated time.
             if (tablePty.isOpen()) {
@@ -386,24 +385,13 @@ struct SimulatedBench::Impl {
                 caughtUp = advanceTo(target);
             }
             if (!caughtUp) {
-                // A host that is reading but lags makes the clock wait (an accelerated run stays the same
-                // run); one that reads nothing (not connected, or only talking to the turntable) does not:
-                // its backlog is discarded as an unread UART would lose it, and a host that lags for long
-                // gets the same.
-                if (!gyroReading) {
+                // A host that reads, however slowly, makes the clock wait (an accelerated run stays the same
+                // run); when nobody has read for a while (not connected, or only talking to the turntable)
+                // the backlog is discarded, as an unread UART would lose it, and the clock goes on.
+                if (!gyroReading)
                     gyroPty.discardBacklog();
-                    blocked = false;
-                } else if (!blocked) {
-                    blocked = true;
-                    blockedSince = now;
-                } else if (std::chrono::duration<double>(now - blockedSince).count() > stalledReaderS) {
-                    gyroPty.discardBacklog();
-                    blocked = false;
-                }
                 anchorWall = now;
                 anchorSim = t;
-            } else {
-                blocked = false;
             }
             tablePty.flush();
             gyroPty.flush();

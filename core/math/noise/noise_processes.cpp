@@ -6,8 +6,15 @@
 namespace northseek::noise {
 
 double GaussMarkov::step(double dtS, Random& rng) {
-    const double phi = std::exp(-dtS / tauC);
-    value = phi * value + sigma * std::sqrt(std::max(0.0, 1.0 - phi * phi)) * rng.gaussian();
+    // Sample times i / rate differ from one interval in the last bits; a relative 1e-12 is the same interval.
+    if (std::fabs(dtS - cachedDt) > 1e-12 * dtS || sigma != cachedSigma || tauC != cachedTau) {
+        cachedDt = dtS;
+        cachedSigma = sigma;
+        cachedTau = tauC;
+        phi = std::exp(-dtS / tauC);
+        gain = sigma * std::sqrt(std::max(0.0, 1.0 - phi * phi));
+    }
+    value = phi * value + gain * rng.gaussian();
     return value;
 }
 

@@ -15,6 +15,8 @@ struct GaussMarkov {
     double tauC = 1.0;
     double value = 0.0;
     double step(double dtS, Random& rng);
+    // Coefficients of the last interval: exp() only when the interval (or sigma, tauC) changes.
+    double cachedDt = -1.0, cachedSigma = 0.0, cachedTau = 0.0, phi = 0.0, gain = 0.0;
 };
 
 // Allan variance of a first-order Gauss-Markov process of variance sigma^2 and correlation time T (continuous

@@ -64,6 +64,8 @@ public:
         pollfd p{fd_, POLLIN, 0};
         if (::poll(&p, 1, ms) <= 0)
             return;
+        if (p.revents & POLLHUP)
+            hungUp_ = true; // the device end went away (reads then return 0 or EIO)
         char tmp[65536];
         for (;;) {
             const ssize_t n = ::read(fd_, tmp, sizeof tmp);
@@ -71,8 +73,8 @@ public:
                 buf_.append(tmp, int(n));
                 continue;
             }
-            if (n == 0 || (n < 0 && errno != EAGAIN && errno != EINTR))
-                hungUp_ = true; // EIO: the device end went away
+            if (n < 0 && errno == EIO)
+                hungUp_ = true;
             break;
         }
     }

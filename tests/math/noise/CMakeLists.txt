@@ -2,3 +2,4 @@ northseek_add_qtest(tst_noise SOURCES tst_noise.cpp LIBS northseek_noise northse
 # Hours of simulated data through the Allan fit, over several seeds: `make soak`.
 northseek_add_qtest(tst_noise_soak SOURCES tst_noise_soak.cpp LIBS northseek_noise northseek_allan LABELS soak
                     TIMEOUT 3600)
+set_property(TEST tst_noise_soak APPEND PROPERTY ENVIRONMENT QTEST_FUNCTION_TIMEOUT=3600000)

@@ -208,6 +208,15 @@ void TestNoise::arwSampleVariance() {
     }
     // scc1300 at 100 Hz: 0.45 deg/sqrt(h) is 0.075 deg/s rms per sample (the 0.06 deg/s datasheet order).
     QVERIFY(std::fabs(whiteNoiseSigmaDegPerS(sensorPreset("scc1300")->noise, 0.01) - 0.075) < 1e-12);
+    // With its 0.02 deg/s LSB, rounding dithered by that noise adds LSB^2 / 12 (Widrow): sd 0.07522 deg/s.
+    {
+        SensorSpec s = quiet();
+        s.noise.arw_deg_per_sqrt_h = 0.45;
+        s.lsb_dps = 0.02;
+        const auto y = staticRun(s, 100000, 6);
+        const double want = std::sqrt(0.075 * 0.075 + 0.02 * 0.02 / 12.0);
+        QVERIFY2(std::fabs(stddev(y) / want - 1.0) < 0.01, qPrintable(QString::number(stddev(y))));
+    }
 }
 
 void TestNoise::biasInstabilityFloorShortCheck() {

@@ -25,8 +25,10 @@ void TestNoiseSoak::allanFitRecoversPresets_data() {
     QTest::addColumn<double>("rateHz");
     QTest::addColumn<double>("hours");
     QTest::addColumn<int>("seeds");
-    // scc1300 at its native 100 Hz (its 0.02 deg/s LSB included): ARW meets the floor near 1650 s, so 48 h.
-    QTest::newRow("scc1300") << QStringLiteral("scc1300") << 100.0 << 48.0 << 2;
+    // At 10 Hz to keep the run short. The scc1300's ARW meets its floor near 1650 s, so 48 h. (Its 0.02 deg/s
+    // LSB is dropped here: at 10 Hz it would add 6 % variance; the $GYR bridge sends averaged floats anyway,
+    // and the LSB's closed form at 100 Hz is checked in tst_noise.)
+    QTest::newRow("scc1300") << QStringLiteral("scc1300") << 10.0 << 48.0 << 3;
     QTest::newRow("adis16495") << QStringLiteral("adis16495") << 10.0 << 24.0 << 4;
     QTest::newRow("fog") << QStringLiteral("fog") << 10.0 << 24.0 << 4;
 }
@@ -38,6 +40,7 @@ void TestNoiseSoak::allanFitRecoversPresets() {
     QFETCH(int, seeds);
     SensorSpec s = *sensorPreset(preset.toStdString());
     s.rate_hz = rateHz;
+    s.lsb_dps = 0.0;
     const auto n = static_cast<std::size_t>(hours * 3600.0 * rateHz);
     int withinN = 0, withinB = 0;
     for (int seed = 1; seed <= seeds; ++seed) {
