@@ -11,7 +11,10 @@ target_link_libraries(northseek-sim PRIVATE northseek_core northseek_resources)
 northseek_target_warnings(northseek-sim)
 
 add_executable(northseek WIN32 gui/main.cpp gui/main_window.h gui/main_window.cpp)
-target_link_libraries(northseek PRIVATE northseek_widgets northseek_core northseek_resources)
+target_link_libraries(northseek PRIVATE northseek_widgets northseek_core northseek_resources
+                                        $<TARGET_NAME_IF_EXISTS:northseek_report>)
+# File > Export report exists only when the report writer is built (guarded by the target, nothing else).
+target_compile_definitions(northseek PRIVATE $<$<TARGET_EXISTS:northseek_report>:NORTHSEEK_HAVE_REPORT>)
 northseek_target_warnings(northseek)
 
 # Translations embed as :/i18n/northseek_<lang>.qm. lupdate scans the GUI's, widgets' and core's sources.

@@ -7,7 +7,10 @@ add_library(northseek_widgets STATIC
     plots/rate_angle_plot.h plots/rate_angle_plot.cpp
     plots/allan_plot.h plots/allan_plot.cpp
     plots/heading_convergence_plot.h plots/heading_convergence_plot.cpp
-    compass/compass_dial.h compass/compass_dial.cpp)
+    plots/prediction_plot.h plots/prediction_plot.cpp
+    compass/compass_dial.h compass/compass_dial.cpp
+    panels/device_panel.h panels/device_panel.cpp
+    panels/plan_panel.h panels/plan_panel.cpp)
 target_include_directories(northseek_widgets PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(northseek_widgets PUBLIC northseek_core Qt6::Widgets Qt6::PrintSupport Qt6::Svg
                                         PRIVATE QCustomPlotQt6::QCustomPlotQt6)

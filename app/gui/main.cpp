@@ -26,29 +26,34 @@ int main(int argc, char** argv) {
     parser.addHelpOption();
     const QCommandLineOption versionOpt({QStringLiteral("v"), QStringLiteral("version")},
                                         QStringLiteral("Show the version and git revision."));
-    const QCommandLineOption simulateOpt(QStringLiteral("simulate"), QStringLiteral("Use the simulated bench."));
-    const QCommandLineOption accelOpt(QStringLiteral("accel"),
-                                      QStringLiteral("Run the simulated bench X times faster than real time."),
-                                      QStringLiteral("X"), QStringLiteral("1"));
+    const QCommandLineOption simulateOpt(QStringLiteral("simulate"),
+                                         QStringLiteral("Use the simulated bench."));
+    const QCommandLineOption accelOpt(
+        QStringLiteral("accel"), QStringLiteral("Run the simulated bench X times faster than real time."),
+        QStringLiteral("X"), QStringLiteral("1"));
     const QCommandLineOption planOpt(QStringLiteral("plan"), QStringLiteral("Load the plan from FILE."),
                                      QStringLiteral("FILE"));
-    const QCommandLineOption autostartOpt(QStringLiteral("autostart"), QStringLiteral("Start the plan at once."));
-    const QCommandLineOption openOpt(QStringLiteral("open"), QStringLiteral("Open (replay) a recorded session."),
+    const QCommandLineOption autostartOpt(QStringLiteral("autostart"),
+                                          QStringLiteral("Start the plan at once."));
+    const QCommandLineOption openOpt(QStringLiteral("open"),
+                                     QStringLiteral("Open (replay) a recorded session."),
                                      QStringLiteral("SESSION"));
-    const QCommandLineOption shotOpt(QStringLiteral("screenshot"), QStringLiteral("Save a PNG of the window to FILE."),
+    const QCommandLineOption shotOpt(QStringLiteral("screenshot"),
+                                     QStringLiteral("Save a PNG of the window to FILE."),
                                      QStringLiteral("FILE"));
     const QCommandLineOption shotAfterOpt(QStringLiteral("screenshot-after-s"),
                                           QStringLiteral("Take the screenshot after S seconds (default 2)."),
                                           QStringLiteral("S"), QStringLiteral("2"));
     const QCommandLineOption quitAfterShotOpt(QStringLiteral("quit-after-screenshot"),
                                               QStringLiteral("Quit once the screenshot is saved."));
-    const QCommandLineOption langOpt(QStringLiteral("lang"),
-                                     QStringLiteral("User-interface language (en, de, zh_CN); default: the system's."),
-                                     QStringLiteral("CODE"));
+    const QCommandLineOption langOpt(
+        QStringLiteral("lang"),
+        QStringLiteral("User-interface language (en, de, zh_CN); default: the system's."),
+        QStringLiteral("CODE"));
     const QCommandLineOption themeOpt(QStringLiteral("theme"), QStringLiteral("system, light or dark."),
                                       QStringLiteral("NAME"));
-    parser.addOptions({versionOpt, simulateOpt, accelOpt, planOpt, autostartOpt, openOpt, shotOpt, shotAfterOpt,
-                       quitAfterShotOpt, langOpt, themeOpt});
+    parser.addOptions({versionOpt, simulateOpt, accelOpt, planOpt, autostartOpt, openOpt, shotOpt,
+                       shotAfterOpt, quitAfterShotOpt, langOpt, themeOpt});
     parser.process(app);
 
     if (parser.isSet(versionOpt)) {
@@ -75,6 +80,42 @@ int main(int argc, char** argv) {
     MainWindow window;
     window.show();
 
+    // Bad options get one clear line on stderr and exit code 2 (usage) or 3 (bad input), never a dialog.
+    if (parser.isSet(simulateOpt))
+        window.setSimulated(true);
+    if (parser.isSet(accelOpt)) {
+        bool ok = false;
+        const double accel = parser.value(accelOpt).toDouble(&ok);
+        if (!ok || !(accel > 0.0)) {
+            std::fprintf(stderr, "northseek: --accel must be a number > 0 (got \"%s\")\n",
+                         qPrintable(parser.value(accelOpt)));
+            return 2;
+        }
+        window.setAccel(accel);
+    }
+    if (parser.isSet(planOpt)) {
+        QString error;
+        if (!window.loadPlan(parser.value(planOpt), &error)) {
+            std::fprintf(stderr, "northseek: --plan %s: %s\n", qPrintable(parser.value(planOpt)),
+                         qPrintable(error));
+            return 3;
+        }
+    }
+    if (parser.isSet(openOpt)) {
+        QString error;
+        if (!window.openSession(parser.value(openOpt), &error)) {
+            std::fprintf(stderr, "northseek: --open %s: %s\n", qPrintable(parser.value(openOpt)),
+                         qPrintable(error));
+            return 3;
+        }
+    } else if (parser.isSet(autostartOpt)) {
+        QTimer::singleShot(0, &window, [&window] {
+            QString error;
+            if (!window.startRun(&error))
+                std::fprintf(stderr, "northseek: --autostart: %s\n", qPrintable(error));
+        });
+    }
+
     if (parser.isSet(shotOpt)) {
         bool ok = false;
         const double after = parser.value(shotAfterOpt).toDouble(&ok);
@@ -82,8 +123,8 @@ int main(int argc, char** argv) {
         const bool quit = parser.isSet(quitAfterShotOpt);
         QTimer::singleShot(static_cast<int>((ok ? after : 2.0) * 1000.0), &window, [&window, file, quit] {
             const bool saved = window.saveScreenshot(file);
-            std::fprintf(saved ? stdout : stderr, "northseek: %s %s\n", saved ? "screenshot saved to" : "could not write",
-                         qPrintable(file));
+            std::fprintf(saved ? stdout : stderr, "northseek: %s %s\n",
+                         saved ? "screenshot saved to" : "could not write", qPrintable(file));
             if (quit)
                 QApplication::exit(saved ? 0 : 1);
         });

@@ -1,5 +1,32 @@
 #pragma once
+// The bench operator's window: device and plan panels, run controls, the live plots (rate vs time, rate vs
+// table angle, Allan deviation, heading convergence, compass), the event log and operator notes, in docks
+// whose layout is remembered. A live run (Experiment) and a replayed session (Replay) feed the same slots, so
+// both look the same.
+#include "core/experiment/experiment.h"
+#include "core/math/northfinding/heading_estimate.h"
+
 #include <QMainWindow>
+
+#include <memory>
+
+class QAction;
+class QActionGroup;
+class QDockWidget;
+class QLabel;
+class QMenu;
+class QPlainTextEdit;
+class QTreeWidget;
+
+namespace northseek::widgets {
+class AllanPlot;
+class CompassDial;
+class DevicePanel;
+class HeadingConvergencePlot;
+class PlanPanel;
+class RateAnglePlot;
+class RateTimePlot;
+} // namespace northseek::widgets
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -10,10 +37,93 @@ public:
     // Grabs the window as it is on screen and writes a PNG. False when the file cannot be written.
     bool saveScreenshot(const QString& file);
 
+    // What the command line (and tests) drive.
+    void setSimulated(bool simulated);
+    void setAccel(double accel);
+    bool loadPlan(const QString& fileOrPreset, QString* error);
+    bool startRun(QString* error = nullptr);
+    void pauseRun();
+    void resumeRun();
+    void abortRun(bool confirm = false);
+    bool openSession(const QString& path, QString* error);
+    void showAllanView();
+
+    bool isRunning() const;
+    bool hasResult() const { return lastEstimate_.valid; }
+    northseek::HeadingEstimate lastEstimate() const { return lastEstimate_; }
+    QString stateText() const;                             // the sequencer's state name ("dwelling", "done")
+    static QString stateDisplayName(const QString& state); // the same, translated
+    QString sessionDir() const { return sessionDir_; }
+    QStringList recentSessions() const;
+
+    northseek::widgets::DevicePanel* devicePanel() const { return devices_; }
+    northseek::widgets::PlanPanel* planPanel() const { return plan_; }
+    northseek::widgets::CompassDial* compass() const { return compass_; }
+    northseek::widgets::RateTimePlot* rateTimePlot() const { return rateTime_; }
+    northseek::widgets::RateAnglePlot* rateAnglePlot() const { return rateAngle_; }
+    northseek::widgets::AllanPlot* allanPlot() const { return allan_; }
+    northseek::widgets::HeadingConvergencePlot* convergencePlot() const { return convergence_; }
+    QPlainTextEdit* notes() const { return notes_; }
+
+    void saveSettings();
+    void loadSettings();
+
+signals:
+    void runFinished(const QString& state, const QString& message);
+
 protected:
     void closeEvent(QCloseEvent* event) override;
 
 private:
+    struct Stream;
+    void buildUi();
+    void buildMenus();
+    void resetViews();
+    void updateActions();
+    void updatePrediction();
+    void addRecent(const QString& dir);
+    void rebuildRecentMenu();
+    void saveNotesToSession();
+    void reanalyze(const QString& method);
+    void exportReport();
+    void logEvent(const northseek::experiment::Event& e);
+    void logInfo(const QString& kind, const QString& message);
     void restoreLayout();
     void saveLayout();
+
+    // Stream consumers: live and replay share these.
+    void onSamples(const QVector<northseek::Sample>& samples);
+    void onEstimate(const northseek::HeadingEstimate& e);
+    void onProgress(int position, int count, double elapsedS, double remainingS);
+    void onState(const QString& state);
+    void onFinished(const QString& state, const QString& message);
+
+    northseek::widgets::DevicePanel* devices_ = nullptr;
+    northseek::widgets::PlanPanel* plan_ = nullptr;
+    northseek::widgets::RateTimePlot* rateTime_ = nullptr;
+    northseek::widgets::RateAnglePlot* rateAngle_ = nullptr;
+    northseek::widgets::AllanPlot* allan_ = nullptr;
+    northseek::widgets::HeadingConvergencePlot* convergence_ = nullptr;
+    northseek::widgets::CompassDial* compass_ = nullptr;
+    QTreeWidget* log_ = nullptr;
+    QPlainTextEdit* notes_ = nullptr;
+    QDockWidget *devicesDock_ = nullptr, *planDock_ = nullptr, *compassDock_ = nullptr,
+                *convergenceDock_ = nullptr, *angleDock_ = nullptr, *allanDock_ = nullptr,
+                *logDock_ = nullptr, *notesDock_ = nullptr;
+    QLabel *stateLabel_ = nullptr, *positionLabel_ = nullptr, *timeLabel_ = nullptr, *rateLabel_ = nullptr,
+           *droppedLabel_ = nullptr;
+    QAction *startAct_ = nullptr, *pauseAct_ = nullptr, *resumeAct_ = nullptr, *abortAct_ = nullptr,
+            *exportAct_ = nullptr, *reanalyzeAct_ = nullptr;
+    QMenu* recentMenu_ = nullptr;
+    QMenu* analysisMenu_ = nullptr;
+
+    std::unique_ptr<northseek::experiment::Experiment> experiment_;
+    std::unique_ptr<northseek::experiment::Replay> replay_;
+    std::unique_ptr<Stream> stream_;
+    northseek::HeadingEstimate lastEstimate_;
+    northseek::experiment::Plan runPlan_;
+    double runLatitude_ = 0.0;
+    QString state_;
+    QString sessionDir_;
+    bool finished_ = false;
 };

@@ -1,9 +1,25 @@
 #include "app/gui/main_window.h"
 #include "core/version.h"
+#include "widgets/compass/compass_dial.h"
+#include "widgets/panels/device_panel.h"
+#include "widgets/panels/plan_panel.h"
+#include "widgets/plots/heading_convergence_plot.h"
+#include "widgets/plots/rate_angle_plot.h"
+#include "widgets/plots/rate_time_plot.h"
 
+#include <QDir>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QSettings>
+
+#include <QFileInfo>
+#include <QPlainTextEdit>
 #include <QProcess>
+#include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QtTest>
+
+#include <cmath>
 
 namespace {
 struct Result {
@@ -22,8 +38,8 @@ Result runExe(const QString& exe, const QStringList& args) {
         p.waitForFinished();
         return {-1, {}, QStringLiteral("timed out")};
     }
-    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2, QString::fromUtf8(p.readAllStandardOutput()),
-            QString::fromUtf8(p.readAllStandardError())};
+    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2,
+            QString::fromUtf8(p.readAllStandardOutput()), QString::fromUtf8(p.readAllStandardError())};
 }
 } // namespace
 
@@ -32,6 +48,9 @@ class TestApp : public QObject {
 private slots:
     void initTestCase() {
         QStandardPaths::setTestModeEnabled(true); // QSettings go to a throw-away place
+        QCoreApplication::setOrganizationName(QStringLiteral("NorthSeekTest"));
+        QSettings().clear();
+        QVERIFY(work_.isValid());
     }
     void versionLines_data() {
         QTest::addColumn<QString>("exe");
@@ -63,7 +82,8 @@ private slots:
             QVERIFY2(r.out.contains(QStringLiteral("  %1 ").arg(QLatin1String(c))), c);
     }
     void cliSubcommandHelp() {
-        const Result r = runExe(QStringLiteral(NORTHSEEK_CLI_EXE), {QStringLiteral("allan"), QStringLiteral("--help")});
+        const Result r =
+            runExe(QStringLiteral(NORTHSEEK_CLI_EXE), {QStringLiteral("allan"), QStringLiteral("--help")});
         QCOMPARE(r.exitCode, 0);
         QVERIFY2(r.out.startsWith(QStringLiteral("Usage: northseek-cli allan")), qPrintable(r.out));
     }
@@ -90,12 +110,139 @@ private slots:
         QVERIFY(!img.isNull());
         QVERIFY(img.width() >= 800 && img.height() >= 500);
     }
+    void guiRejectsBadOptions() {
+        Result r =
+            runExe(QStringLiteral(NORTHSEEK_GUI_EXE), {QStringLiteral("--accel"), QStringLiteral("-3")});
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY2(r.err.contains(QStringLiteral("--accel must be a number > 0")), qPrintable(r.err));
+        r = runExe(QStringLiteral(NORTHSEEK_GUI_EXE),
+                   {QStringLiteral("--plan"), QStringLiteral("/no/such/plan.json")});
+        QCOMPARE(r.exitCode, 3);
+        QVERIFY2(r.err.startsWith(QStringLiteral("northseek: --plan /no/such/plan.json: ")),
+                 qPrintable(r.err));
+        QCOMPARE(r.err.count(QLatin1Char('\n')), 1);
+    }
+
+    // A short four-position plan on the simulated bench at 200x: the window runs it end to end, records a
+    // session and shows a heading that agrees with the simulated truth.
+    void mainWindowRunsSimulatedPlan() {
+        const QString planFile = work_.filePath(QStringLiteral("short.json"));
+        QFile f(planFile);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(R"({"name": "Short four-position", "scheme": "positions", "positions_deg": [0, 90, 180, 270],
+                    "dwell_s": 40, "settle_s": 2, "sweeps": 1, "order": "forward"})");
+        f.close();
+        MainWindow w;
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        w.planPanel()->setOutputDir(work_.filePath(QStringLiteral("sessions")));
+        w.planPanel()->setLatitudeDeg(29.5);
+        w.setSimulated(true);
+        w.setAccel(200.0);
+        QString err;
+        QVERIFY2(w.loadPlan(planFile, &err), qPrintable(err));
+        w.notes()->setPlainText(QStringLiteral("operator note: test run"));
+        QSignalSpy finished(&w, &MainWindow::runFinished);
+        QVERIFY2(w.startRun(&err), qPrintable(err));
+        QVERIFY(w.isRunning());
+        QVERIFY(!w.startRun(&err)); // one run at a time
+        QTRY_VERIFY_WITH_TIMEOUT(finished.count() == 1, 120000);
+        QCOMPARE(finished.first().at(0).toString(), QStringLiteral("done"));
+        QVERIFY(!w.isRunning());
+        QVERIFY(w.hasResult());
+        QVERIFY(w.compass()->hasHeading());
+        const double truth = w.devicePanel()->simulatedSettings().heading_deg;
+        const northseek::HeadingEstimate e = w.lastEstimate();
+        double diff = std::fmod(e.heading_deg - truth + 540.0, 360.0) - 180.0;
+        QVERIFY2(std::fabs(diff) < 5.0 * e.sigma_deg + 0.5,
+                 qPrintable(QStringLiteral("%1 +- %2 vs %3").arg(e.heading_deg).arg(e.sigma_deg).arg(truth)));
+        QVERIFY(e.sigma_deg > 0.0 && e.sigma_deg < 30.0);
+        QVERIFY(w.compass()->headingText().contains(QString::number(e.heading_deg, 'f', 0).left(2)));
+        // Every stream consumer saw the run.
+        QVERIFY(w.rateTimePlot()->sampleCount() > 4 * 40 * 50);
+        QVERIFY(w.convergencePlot()->estimateCount() >= 1);
+        QCOMPARE(w.rateAnglePlot()->positionCount(), std::size_t(4));
+        QVERIFY(w.stateText().startsWith(QStringLiteral("done")));
+        // The session is on disk, with the operator's notes.
+        sessionDir_ = w.sessionDir();
+        QVERIFY(QFileInfo::exists(QDir(sessionDir_).filePath(QStringLiteral("samples.csv"))));
+        QFile sj(QDir(sessionDir_).filePath(QStringLiteral("session.json")));
+        QVERIFY(sj.open(QIODevice::ReadOnly));
+        QCOMPARE(QJsonDocument::fromJson(sj.readAll()).object().value(QLatin1String("notes")).toString(),
+                 QStringLiteral("operator note: test run"));
+        QVERIFY(w.recentSessions().contains(sessionDir_));
+        liveHeading_ = e.heading_deg;
+        w.saveSettings(); // (closing would ask; tests don't click)
+    }
+
+    // Replaying that session shows the same heading through the same views.
+    void replayShowsTheSameHeading() {
+        QVERIFY2(!sessionDir_.isEmpty(), "needs the session recorded by mainWindowRunsSimulatedPlan");
+        MainWindow w;
+        QSignalSpy finished(&w, &MainWindow::runFinished);
+        QString err;
+        QVERIFY2(w.openSession(sessionDir_, &err), qPrintable(err));
+        QTRY_VERIFY_WITH_TIMEOUT(finished.count() == 1, 60000);
+        QVERIFY(w.hasResult());
+        QVERIFY2(std::fabs(w.lastEstimate().heading_deg - liveHeading_) < 1e-6,
+                 qPrintable(QStringLiteral("%1 vs %2").arg(w.lastEstimate().heading_deg).arg(liveHeading_)));
+        QVERIFY(w.rateTimePlot()->sampleCount() > 4 * 40 * 50);
+        QCOMPARE(w.notes()->toPlainText(), QStringLiteral("operator note: test run"));
+        QString bad;
+        QVERIFY(!w.openSession(work_.filePath(QStringLiteral("nothing-here")), &bad));
+        QVERIFY(!bad.isEmpty());
+    }
+
+    void settingsRoundTrip() {
+        {
+            MainWindow w;
+            w.setSimulated(false);
+            w.planPanel()->setLatitudeDeg(-33.8688);
+            w.planPanel()->setOutputDir(QStringLiteral("/tmp/ns-sessions"));
+            QString err;
+            QVERIFY2(w.loadPlan(QStringLiteral("two-position"), &err), qPrintable(err));
+            QSettings s;
+            s.setValue(QStringLiteral("devices/turntable/port"), QStringLiteral("/dev/pts/77"));
+            s.setValue(QStringLiteral("devices/gyro/port"), QStringLiteral("/dev/ttyUSB3"));
+            s.setValue(QStringLiteral("devices/gyro/protocol"), QStringLiteral("vectornav"));
+            s.setValue(QStringLiteral("devices/sensor"), QStringLiteral("adis16495"));
+            s.sync();
+            w.devicePanel()->loadSettings(s); // typed values appear in the panel ...
+            w.saveSettings();                 // ... and are written back with the rest
+        }
+        MainWindow w2;
+        QVERIFY(!w2.devicePanel()->simulated());
+        QCOMPARE(w2.planPanel()->latitudeDeg(), -33.8688);
+        QCOMPARE(w2.planPanel()->outputDir(), QStringLiteral("/tmp/ns-sessions"));
+        QCOMPARE(w2.planPanel()->presetId(), QStringLiteral("two-position"));
+        const auto d = w2.devicePanel()->deviceSettings();
+        QCOMPARE(d.turntablePort, QStringLiteral("/dev/pts/77"));
+        QCOMPARE(d.gyroPort, QStringLiteral("/dev/ttyUSB3"));
+        QCOMPARE(d.gyroProtocol, QStringLiteral("vectornav"));
+        QCOMPARE(w2.devicePanel()->sensorName(), QStringLiteral("adis16495"));
+        QVERIFY(w2.devicePanel()->validate().isEmpty());
+        // A hardware run without ports says what to fix.
+        QSettings s;
+        s.setValue(QStringLiteral("devices/gyro/port"), QString());
+        w2.devicePanel()->loadSettings(s);
+        QVERIFY(w2.devicePanel()->validate().startsWith(QStringLiteral("Gyro: no port given")));
+        QString err;
+        QVERIFY(!w2.startRun(&err));
+        QVERIFY(err.startsWith(QStringLiteral("Gyro: no port given")));
+        QSettings().clear();
+    }
+
     void mainWindowShows() {
         MainWindow w;
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
         QVERIFY(w.windowTitle().contains(QStringLiteral("NorthSeek")));
     }
+
+private:
+    QTemporaryDir work_;
+    QString sessionDir_;
+    double liveHeading_ = 0.0;
 };
 
 QTEST_MAIN(TestApp)

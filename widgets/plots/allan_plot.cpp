@@ -171,6 +171,15 @@ void AllanPlot::setCiStyle(CiStyle style) {
 void AllanPlot::setNoiseModel(const NoiseModel& model) {
     model_ = model;
     hasModel_ = true;
+    hasSigma_ = false;
+    rebuild();
+}
+
+void AllanPlot::setNoiseModel(const NoiseModel& model, const NoiseModel& sigma) {
+    model_ = model;
+    sigma_ = sigma;
+    hasModel_ = true;
+    hasSigma_ = true;
     rebuild();
 }
 
@@ -204,15 +213,26 @@ void AllanPlot::devRange(double& lo, double& hi) const {
 QString AllanPlot::modelSummary() const {
     if (!hasModel_)
         return {};
-    auto num = [](double v) { return QString::number(v, 'g', 3); };
+    // "value" or "value ± sigma" (3 significant digits; the sigma says how many of them mean something).
+    auto num = [this](double v, double NoiseModel::*field) {
+        const QString value = QString::number(v, 'g', 3);
+        if (!hasSigma_ || !(sigma_.*field > 0.0) || !std::isfinite(sigma_.*field))
+            return value;
+        return QStringLiteral("%1 ± %2").arg(value, QString::number(sigma_.*field, 'g', 2));
+    };
     QStringList lines;
-    lines << tr("Fitted noise model") << tr("ARW  N = %1 °/√h").arg(num(model_.arw_deg_per_sqrt_h))
-          << tr("Bias instability  B = %1 °/h").arg(num(model_.bias_instability_deg_per_h))
-          << tr("RRW  K = %1 °/h/√h").arg(num(model_.rrw_deg_per_h_per_sqrt_h));
+    lines << tr("Fitted noise model")
+          << tr("ARW  N = %1 °/√h").arg(num(model_.arw_deg_per_sqrt_h, &NoiseModel::arw_deg_per_sqrt_h))
+          << tr("Bias instability  B = %1 °/h")
+                 .arg(num(model_.bias_instability_deg_per_h, &NoiseModel::bias_instability_deg_per_h))
+          << tr("RRW  K = %1 °/h/√h")
+                 .arg(num(model_.rrw_deg_per_h_per_sqrt_h, &NoiseModel::rrw_deg_per_h_per_sqrt_h));
     if (model_.quantization_deg > 0.0)
-        lines << tr("Quantization  Q = %1 °").arg(num(model_.quantization_deg));
+        lines
+            << tr("Quantization  Q = %1 °").arg(num(model_.quantization_deg, &NoiseModel::quantization_deg));
     if (model_.rate_ramp_deg_per_h2 > 0.0)
-        lines << tr("Rate ramp  R = %1 °/h²").arg(num(model_.rate_ramp_deg_per_h2));
+        lines << tr("Rate ramp  R = %1 °/h²")
+                     .arg(num(model_.rate_ramp_deg_per_h2, &NoiseModel::rate_ramp_deg_per_h2));
     return lines.join(QLatin1Char('\n'));
 }
 

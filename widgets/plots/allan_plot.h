@@ -29,6 +29,8 @@ public:
     void setCiStyle(CiStyle style);
 
     void setNoiseModel(const NoiseModel& model);
+    // With the fit's 1-sigma uncertainty of each parameter (shown as "value ± sigma").
+    void setNoiseModel(const NoiseModel& model, const NoiseModel& sigma);
     void clearNoiseModel();
     bool hasNoiseModel() const { return hasModel_; }
     void clear() override;
@@ -49,7 +51,9 @@ private:
     struct Impl;
     std::unique_ptr<Impl> d_;
     NoiseModel model_;
+    NoiseModel sigma_;
     bool hasModel_ = false;
+    bool hasSigma_ = false;
     CiStyle ciStyle_ = CiStyle::Band;
     QString devName_;
 };

@@ -50,6 +50,7 @@ HeadingConvergencePlot::HeadingConvergencePlot(QWidget* parent)
     QCPAxis* sy = d.bottom->axis(QCPAxis::atLeft);
     sy->setScaleType(QCPAxis::stLogarithmic);
     sy->setTicker(QSharedPointer<QCPAxisTicker>(new detail::Ticker125));
+    sy->ticker()->setTickCount(4);
     d.top->axis(QCPAxis::atLeft)->setTicker(QSharedPointer<QCPAxisTicker>(new detail::TickerWrap360));
 
     QCPAxis* x = d.top->axis(QCPAxis::atBottom);

@@ -107,13 +107,31 @@ PlotWidget::PlotWidget(QWidget* parent) : QWidget(parent), plot_(new QCustomPlot
     plot_->setPlottingHint(QCP::phCacheLabels, true);
     plot_->plotLayout()->setMargins(QMargins(4, 4, 4, 2)); // keeps the legend row off the widget's edge
     connect(plot_, &QCustomPlot::beforeReplot, this, [this] {
-        if (!rendering_)
+        if (!rendering_) {
+            fitLegend(plot_->width());
             prepareData(dataWidthPx());
+        }
     });
 }
 
 PlotWidget::~PlotWidget() {
     ReplotScheduler::instance().remove(this);
+}
+
+void PlotWidget::fitLegend(int widthPx) {
+    // A legend row above the plot wraps into as many columns as fit, so no entry is cut off in a narrow dock.
+    QCPLegend* legend = plot_->legend;
+    if (!legend || !legend->visible())
+        return;
+    int widest = 60;
+    for (int i = 0; i < legend->itemCount(); ++i)
+        if (QCPAbstractLegendItem* item = legend->item(i))
+            widest = std::max(widest, item->minimumOuterSizeHint().width());
+    const int columns = std::max(1, (widthPx - 12) / (widest + legend->columnSpacing()));
+    if (legend->wrap() != columns) {
+        legend->setWrap(columns);
+        legend->setFillOrder(legend->fillOrder(), true); // re-flows the existing entries
+    }
 }
 
 int PlotWidget::dataWidthPx() const {
@@ -198,6 +216,7 @@ void PlotWidget::renderTo(QPainter& painter, const QRectF& target) {
         p.setMode(QCPPainter::pmNoCaching);
         rendering_ = true;
         renderWidthPx_ = w;
+        fitLegend(w);
         prepareData(w);
         plot_->toPainter(&p, w, h);
         p.end();
@@ -209,6 +228,7 @@ void PlotWidget::renderTo(QPainter& painter, const QRectF& target) {
     painter.setClipRect(QRectF(0, 0, w, h), Qt::IntersectClip);
     painter.drawPicture(0, 0, picture);
     painter.restore();
+    fitLegend(plot_->width());
     prepareData(dataWidthPx()); // back to the on-screen decimation
 }
 
@@ -242,8 +262,17 @@ QVector<double> Ticker125::createTickVector(double, const QCPRange& range) {
             if (v >= range.lower * 0.999 && v <= range.upper * 1.001)
                 ticks.push_back(v);
         }
-    // Over more than ~3 decades 1-2-5 is too dense: keep the decades.
-    if (ticks.size() > 10) {
+    // Too dense for the axis (see setTickCount): 1-5-10, then decades only.
+    if (ticks.size() > tickCount() + 2) {
+        QVector<double> thinned;
+        for (double v : ticks) {
+            const double m = v / std::pow(10.0, std::floor(std::log10(v) + 1e-9));
+            if (std::fabs(m - 1.0) < 1e-6 || std::fabs(m - 5.0) < 1e-6)
+                thinned.push_back(v);
+        }
+        ticks = thinned;
+    }
+    if (ticks.size() > tickCount() + 2) {
         QVector<double> decades;
         for (double v : ticks)
             if (std::fabs(std::log10(v) - std::round(std::log10(v))) < 1e-9)

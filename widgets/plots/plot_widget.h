@@ -68,6 +68,7 @@ protected:
 private:
     friend class ReplotScheduler;
     void flushReplot();
+    void fitLegend(int widthPx);
 
     QCustomPlot* plot_ = nullptr;
     PlotScheme scheme_ = PlotScheme::Auto;

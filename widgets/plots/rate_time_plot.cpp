@@ -271,7 +271,6 @@ void RateTimePlot::rateRange(double& lo, double& hi) const {
 void RateTimePlot::prepareData(int widthPx) {
     Impl& d = *d_;
     QCustomPlot* p = customPlot();
-    p->legend->setWrap(std::max(2, widthPx / 150));
     if (following_ && !d.data.empty()) {
         const double t0 = d.data.firstTime(), t1 = d.data.lastTime();
         const QSignalBlocker block(p->xAxis);

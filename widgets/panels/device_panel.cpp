@@ -1,0 +1,353 @@
+#include "widgets/panels/device_panel.h"
+
+#include "core/io/devices.h"
+#include "core/math/noise/sensor_spec.h"
+
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QRadioButton>
+#include <QSettings>
+#include <QSpinBox>
+#include <QToolButton>
+#include <QVBoxLayout>
+
+namespace northseek::widgets {
+
+namespace {
+QComboBox* protocolBox(const QStringList& protocols, QWidget* parent) {
+    auto* c = new QComboBox(parent);
+    c->addItems(protocols);
+    return c;
+}
+QComboBox* portBox(QWidget* parent) {
+    auto* c = new QComboBox(parent);
+    c->setEditable(true); // pseudo-terminals and unusual paths are typed
+    c->setInsertPolicy(QComboBox::NoInsert);
+    c->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    c->setMinimumContentsLength(14);
+    return c;
+}
+QString portPath(const QComboBox* c) {
+    const QString text = c->currentText().trimmed();
+    // A listed port shows "path — description"; the path is the first word.
+    const int i = c->findText(text);
+    if (i >= 0 && !c->itemData(i).toString().isEmpty())
+        return c->itemData(i).toString();
+    return text;
+}
+void setPortPath(QComboBox* c, const QString& path) {
+    for (int i = 0; i < c->count(); ++i)
+        if (c->itemData(i).toString() == path) {
+            c->setCurrentIndex(i);
+            return;
+        }
+    c->setEditText(path);
+}
+QSpinBox* baudBox(QWidget* parent) {
+    auto* s = new QSpinBox(parent);
+    s->setRange(1200, 4000000);
+    s->setValue(115200);
+    s->setSingleStep(9600);
+    return s;
+}
+QLabel* statusLabel(QWidget* parent) {
+    auto* l = new QLabel(parent);
+    l->setWordWrap(true);
+    l->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    return l;
+}
+} // namespace
+
+DevicePanel::DevicePanel(QWidget* parent) : QWidget(parent) {
+    auto* layout = new QVBoxLayout(this);
+    auto* modeRow = new QHBoxLayout;
+    simRadio_ = new QRadioButton(tr("Simulated bench"), this);
+    hwRadio_ = new QRadioButton(tr("Hardware"), this);
+    simRadio_->setChecked(true);
+    simRadio_->setToolTip(
+        tr("A simulated turntable and gyro on pseudo-terminals, speaking the real protocols."));
+    modeRow->addWidget(simRadio_);
+    modeRow->addWidget(hwRadio_);
+    modeRow->addStretch(1);
+    layout->addLayout(modeRow);
+
+    // Sensor: what is simulated, and what the planner assumes for real hardware.
+    auto* sensorRow = new QFormLayout;
+    sensor_ = new QComboBox(this);
+    for (const std::string& n : sensorPresetNames())
+        sensor_->addItem(QString::fromStdString(n));
+    sensor_->setToolTip(tr("Noise model of the gyro: simulated on the bench, and used by the planner."));
+    sensorRow->addRow(tr("Gyro noise model:"), sensor_);
+    layout->addLayout(sensorRow);
+
+    simBox_ = new QGroupBox(tr("Simulated bench"), this);
+    auto* sf = new QFormLayout(simBox_);
+    simTableProto_ = protocolBox(io::turntableProtocols(), simBox_);
+    simGyroProto_ = protocolBox({QStringLiteral("gyr"), QStringLiteral("vectornav")}, simBox_);
+    simHeading_ = new QDoubleSpinBox(simBox_);
+    simHeading_->setRange(0.0, 359.999);
+    simHeading_->setDecimals(2);
+    simHeading_->setSuffix(QStringLiteral(" °"));
+    simHeading_->setValue(40.0);
+    simHeading_->setWrapping(true);
+    simSeed_ = new QSpinBox(simBox_);
+    simSeed_->setRange(1, 1000000000);
+    simSeed_->setValue(1);
+    simAccel_ = new QDoubleSpinBox(simBox_);
+    simAccel_->setRange(0.1, 10000.0);
+    simAccel_->setDecimals(1);
+    simAccel_->setValue(50.0);
+    simAccel_->setSuffix(QStringLiteral(" ×"));
+    simAccel_->setToolTip(tr("Simulated seconds per wall-clock second."));
+    sf->addRow(tr("Turntable protocol:"), simTableProto_);
+    sf->addRow(tr("Gyro protocol:"), simGyroProto_);
+    sf->addRow(tr("True heading:"), simHeading_);
+    sf->addRow(tr("Seed:"), simSeed_);
+    sf->addRow(tr("Speed-up:"), simAccel_);
+    layout->addWidget(simBox_);
+
+    tableBox_ = new QGroupBox(tr("Turntable"), this);
+    auto* tf = new QFormLayout(tableBox_);
+    tableProto_ = protocolBox(io::turntableProtocols(), tableBox_);
+    tablePort_ = portBox(tableBox_);
+    tableBaud_ = baudBox(tableBox_);
+    auto* refresh = new QToolButton(tableBox_);
+    refresh->setText(tr("Refresh"));
+    refresh->setToolTip(tr("List the serial ports again"));
+    auto* portRow = new QHBoxLayout;
+    portRow->addWidget(tablePort_, 1);
+    portRow->addWidget(refresh);
+    tf->addRow(tr("Protocol:"), tableProto_);
+    tf->addRow(tr("Port:"), portRow);
+    tf->addRow(tr("Baud:"), tableBaud_);
+    layout->addWidget(tableBox_);
+
+    gyroBox_ = new QGroupBox(tr("Gyro"), this);
+    auto* gf = new QFormLayout(gyroBox_);
+    gyroProto_ = protocolBox(io::gyroProtocols(), gyroBox_);
+    gyroPort_ = portBox(gyroBox_);
+    gyroBaud_ = baudBox(gyroBox_);
+    gyroRate_ = new QDoubleSpinBox(gyroBox_);
+    gyroRate_->setRange(0.0, 10000.0);
+    gyroRate_->setDecimals(1);
+    gyroRate_->setSuffix(tr(" Hz"));
+    gyroRate_->setSpecialValueText(tr("from the device"));
+    gf->addRow(tr("Protocol:"), gyroProto_);
+    gf->addRow(tr("Port:"), gyroPort_);
+    gf->addRow(tr("Baud:"), gyroBaud_);
+    gf->addRow(tr("Output rate:"), gyroRate_);
+    layout->addWidget(gyroBox_);
+
+    statusBox_ = new QGroupBox(tr("Connection"), this);
+    auto* cf = new QFormLayout(statusBox_);
+    tableState_ = statusLabel(statusBox_);
+    tableId_ = statusLabel(statusBox_);
+    gyroState_ = statusLabel(statusBox_);
+    gyroId_ = statusLabel(statusBox_);
+    stats_ = statusLabel(statusBox_);
+    cf->addRow(tr("Turntable:"), tableState_);
+    cf->addRow(QString(), tableId_);
+    cf->addRow(tr("Gyro:"), gyroState_);
+    cf->addRow(QString(), gyroId_);
+    cf->addRow(tr("Stream:"), stats_);
+    layout->addWidget(statusBox_);
+    layout->addStretch(1);
+
+    connect(refresh, &QToolButton::clicked, this, &DevicePanel::refreshPorts);
+    connect(simRadio_, &QRadioButton::toggled, this, [this] {
+        updateEnabled();
+        emit changed();
+    });
+    connect(sensor_, &QComboBox::currentTextChanged, this, &DevicePanel::changed);
+    for (QComboBox* c : {tablePort_, gyroPort_})
+        connect(c, &QComboBox::currentTextChanged, this, &DevicePanel::changed);
+    refreshPorts();
+    resetStatus();
+    updateEnabled();
+}
+
+void DevicePanel::refreshPorts() {
+    const QString table = portPath(tablePort_), gyro = portPath(gyroPort_);
+    for (QComboBox* c : {tablePort_, gyroPort_}) {
+        c->clear();
+        for (const io::PortInfo& p : io::availablePorts())
+            c->addItem(p.description.isEmpty() ? p.path
+                                               : QStringLiteral("%1 — %2").arg(p.path, p.description),
+                       p.path);
+    }
+    setPortPath(tablePort_, table);
+    setPortPath(gyroPort_, gyro);
+}
+
+bool DevicePanel::simulated() const {
+    return simRadio_->isChecked();
+}
+void DevicePanel::setSimulated(bool simulated) {
+    (simulated ? simRadio_ : hwRadio_)->setChecked(true);
+}
+void DevicePanel::setAccel(double accel) {
+    simAccel_->setValue(accel);
+}
+double DevicePanel::accel() const {
+    return simAccel_->value();
+}
+
+void DevicePanel::updateEnabled() {
+    const bool sim = simulated();
+    simBox_->setVisible(sim);
+    tableBox_->setVisible(!sim);
+    gyroBox_->setVisible(!sim);
+}
+
+void DevicePanel::setEditable(bool editable) {
+    for (QWidget* w :
+         {static_cast<QWidget*>(simRadio_), static_cast<QWidget*>(hwRadio_), static_cast<QWidget*>(sensor_),
+          static_cast<QWidget*>(simBox_), static_cast<QWidget*>(tableBox_), static_cast<QWidget*>(gyroBox_)})
+        w->setEnabled(editable);
+}
+
+experiment::DeviceSettings DevicePanel::deviceSettings() const {
+    experiment::DeviceSettings d;
+    d.turntableProtocol = tableProto_->currentText();
+    d.turntablePort = portPath(tablePort_);
+    d.turntable.baud = tableBaud_->value();
+    d.gyroProtocol = gyroProto_->currentText();
+    d.gyroPort = portPath(gyroPort_);
+    d.gyro.baud = gyroBaud_->value();
+    d.gyro.rateHz = gyroRate_->value();
+    return d;
+}
+
+experiment::SimulatedBenchSettings DevicePanel::simulatedSettings() const {
+    experiment::SimulatedBenchSettings s;
+    s.turntableProtocol = simTableProto_->currentText();
+    s.gyroProtocol = simGyroProto_->currentText();
+    s.heading_deg = simHeading_->value();
+    s.sensor = sensorName();
+    s.seed = static_cast<quint64>(simSeed_->value());
+    s.accel = simAccel_->value();
+    return s;
+}
+
+QString DevicePanel::sensorName() const {
+    return sensor_->currentText();
+}
+
+NoiseModel DevicePanel::sensorNoise() const {
+    const auto spec = sensorPreset(sensorName().toStdString());
+    return spec ? spec->noise : NoiseModel{};
+}
+
+double DevicePanel::sensorRateHz() const {
+    const auto spec = sensorPreset(sensorName().toStdString());
+    return spec ? spec->rate_hz : 0.0;
+}
+
+QString DevicePanel::validate() const {
+    if (simulated())
+        return {};
+    if (portPath(tablePort_).isEmpty())
+        return tr("Turntable: no port given (pick one or type a path such as /dev/ttyUSB0).");
+    if (portPath(gyroPort_).isEmpty())
+        return tr("Gyro: no port given (pick one or type a path such as /dev/ttyUSB1).");
+    if (portPath(tablePort_) == portPath(gyroPort_))
+        return tr("Turntable and gyro cannot share the port %1.").arg(portPath(gyroPort_));
+    return {};
+}
+
+void DevicePanel::setDeviceState(const QString& device, io::DeviceState state, const QString& detail) {
+    QLabel* l = device == QLatin1String("turntable") ? tableState_ : gyroState_;
+    QString text;
+    switch (state) {
+    case io::DeviceState::Disconnected:
+        text = tr("disconnected");
+        break;
+    case io::DeviceState::Connecting:
+        text = tr("connecting");
+        break;
+    case io::DeviceState::Connected:
+        text = tr("connected");
+        break;
+    case io::DeviceState::Reconnecting:
+        text = tr("reconnecting");
+        break;
+    case io::DeviceState::Failed:
+        text = tr("failed");
+        break;
+    }
+    // Once connected the identity line below says what it is; the detail matters for the other states.
+    l->setText(detail.isEmpty() || state == io::DeviceState::Connected
+                   ? text
+                   : QStringLiteral("%1 — %2").arg(text, detail));
+}
+
+void DevicePanel::setIdentity(const QString& device, const QString& text) {
+    (device == QLatin1String("turntable") ? tableId_ : gyroId_)->setText(text);
+}
+
+void DevicePanel::setStreamStats(double sampleRateHz, quint64 samples, quint64 dropped, quint64 gaps) {
+    stats_->setText(tr("%1 Hz, %2 samples, %3 dropped in %4 gaps")
+                        .arg(sampleRateHz, 0, 'f', 1)
+                        .arg(samples)
+                        .arg(dropped)
+                        .arg(gaps));
+}
+
+void DevicePanel::resetStatus() {
+    tableState_->setText(tr("disconnected"));
+    gyroState_->setText(tr("disconnected"));
+    tableId_->clear();
+    gyroId_->clear();
+    stats_->setText(tr("no data"));
+}
+
+void DevicePanel::saveSettings(QSettings& s) const {
+    s.beginGroup(QStringLiteral("devices"));
+    s.setValue(QStringLiteral("simulated"), simulated());
+    s.setValue(QStringLiteral("sensor"), sensorName());
+    s.setValue(QStringLiteral("sim/turntableProtocol"), simTableProto_->currentText());
+    s.setValue(QStringLiteral("sim/gyroProtocol"), simGyroProto_->currentText());
+    s.setValue(QStringLiteral("sim/heading"), simHeading_->value());
+    s.setValue(QStringLiteral("sim/seed"), simSeed_->value());
+    s.setValue(QStringLiteral("sim/accel"), simAccel_->value());
+    s.setValue(QStringLiteral("turntable/protocol"), tableProto_->currentText());
+    s.setValue(QStringLiteral("turntable/port"), portPath(tablePort_));
+    s.setValue(QStringLiteral("turntable/baud"), tableBaud_->value());
+    s.setValue(QStringLiteral("gyro/protocol"), gyroProto_->currentText());
+    s.setValue(QStringLiteral("gyro/port"), portPath(gyroPort_));
+    s.setValue(QStringLiteral("gyro/baud"), gyroBaud_->value());
+    s.setValue(QStringLiteral("gyro/rateHz"), gyroRate_->value());
+    s.endGroup();
+}
+
+void DevicePanel::loadSettings(QSettings& s) {
+    s.beginGroup(QStringLiteral("devices"));
+    auto pick = [&](QComboBox* c, const QString& key) {
+        const int i = c->findText(s.value(key).toString());
+        if (i >= 0)
+            c->setCurrentIndex(i);
+    };
+    setSimulated(s.value(QStringLiteral("simulated"), true).toBool());
+    pick(sensor_, QStringLiteral("sensor"));
+    pick(simTableProto_, QStringLiteral("sim/turntableProtocol"));
+    pick(simGyroProto_, QStringLiteral("sim/gyroProtocol"));
+    simHeading_->setValue(s.value(QStringLiteral("sim/heading"), simHeading_->value()).toDouble());
+    simSeed_->setValue(s.value(QStringLiteral("sim/seed"), simSeed_->value()).toInt());
+    simAccel_->setValue(s.value(QStringLiteral("sim/accel"), simAccel_->value()).toDouble());
+    pick(tableProto_, QStringLiteral("turntable/protocol"));
+    setPortPath(tablePort_, s.value(QStringLiteral("turntable/port")).toString());
+    tableBaud_->setValue(s.value(QStringLiteral("turntable/baud"), tableBaud_->value()).toInt());
+    pick(gyroProto_, QStringLiteral("gyro/protocol"));
+    setPortPath(gyroPort_, s.value(QStringLiteral("gyro/port")).toString());
+    gyroBaud_->setValue(s.value(QStringLiteral("gyro/baud"), gyroBaud_->value()).toInt());
+    gyroRate_->setValue(s.value(QStringLiteral("gyro/rateHz"), gyroRate_->value()).toDouble());
+    s.endGroup();
+    updateEnabled();
+}
+
+} // namespace northseek::widgets

@@ -1,0 +1,73 @@
+#pragma once
+// The device panel: the simulated bench (the default when no hardware is set) or a turntable and a gyro on
+// serial ports, each with protocol, a port from the list or a typed path (pseudo-terminals are never listed),
+// settings, the identity it read back, its connection state and the stream's frame statistics. The GUI never
+// opens ports itself: the experiment does, with the settings this panel returns.
+#include "core/experiment/experiment.h"
+#include "core/io/device_state.h"
+#include "core/math/noise_model.h"
+
+#include <QWidget>
+
+class QComboBox;
+class QDoubleSpinBox;
+class QGroupBox;
+class QLabel;
+class QRadioButton;
+class QSettings;
+class QSpinBox;
+
+namespace northseek::widgets {
+
+class DevicePanel : public QWidget {
+    Q_OBJECT
+public:
+    explicit DevicePanel(QWidget* parent = nullptr);
+
+    bool simulated() const;
+    void setSimulated(bool simulated);
+    experiment::DeviceSettings deviceSettings() const;
+    experiment::SimulatedBenchSettings simulatedSettings() const;
+    void setAccel(double accel);
+    double accel() const;
+
+    // The sensor preset used for simulation and for the planner's prediction ("scc1300", "adis16495", "fog").
+    QString sensorName() const;
+    NoiseModel sensorNoise() const;
+    double sensorRateHz() const;
+
+    // Empty when the settings can be used; else one line saying what to fix ("gyro: no port given").
+    QString validate() const;
+
+    // Live status from the experiment.
+    void setDeviceState(const QString& device, io::DeviceState state, const QString& detail);
+    void setIdentity(const QString& device, const QString& text);
+    void setStreamStats(double sampleRateHz, quint64 samples, quint64 dropped, quint64 gaps);
+    void resetStatus();
+    void setEditable(bool editable); // locked while a run is going
+
+    void saveSettings(QSettings& settings) const;
+    void loadSettings(QSettings& settings);
+
+public slots:
+    void refreshPorts();
+
+signals:
+    void changed();
+
+private:
+    void updateEnabled();
+
+    QRadioButton *simRadio_ = nullptr, *hwRadio_ = nullptr;
+    QGroupBox *simBox_ = nullptr, *tableBox_ = nullptr, *gyroBox_ = nullptr, *statusBox_ = nullptr;
+    QComboBox *simTableProto_ = nullptr, *simGyroProto_ = nullptr, *sensor_ = nullptr;
+    QDoubleSpinBox *simHeading_ = nullptr, *simAccel_ = nullptr;
+    QSpinBox* simSeed_ = nullptr;
+    QComboBox *tableProto_ = nullptr, *tablePort_ = nullptr, *gyroProto_ = nullptr, *gyroPort_ = nullptr;
+    QSpinBox *tableBaud_ = nullptr, *gyroBaud_ = nullptr;
+    QDoubleSpinBox* gyroRate_ = nullptr;
+    QLabel *tableState_ = nullptr, *tableId_ = nullptr, *gyroState_ = nullptr, *gyroId_ = nullptr,
+           *stats_ = nullptr;
+};
+
+} // namespace northseek::widgets
