@@ -90,9 +90,18 @@ void VectorNavGyro::identify(bool reconnect) {
     if (settings_.vnConfigure) {
         const int rate = int(std::lround(rateHz_));
         vn(
-            "VNWRG,07," + std::to_string(rate), {}, [this](const QString& why) { emit error(why); }, false);
+            "VNWRG,07," + std::to_string(rate), {},
+            [this](const QString& why) {
+                if (link_->isOpen()) // a refusal; a lost link is reported (and recovered) by the link itself
+                    emit error(why);
+            },
+            false);
         vn(
-            "VNWRG,06," + std::to_string(asyncType_), {}, [this](const QString& why) { emit error(why); },
+            "VNWRG,06," + std::to_string(asyncType_), {},
+            [this](const QString& why) {
+                if (link_->isOpen()) // a refusal; a lost link is reported (and recovered) by the link itself
+                    emit error(why);
+            },
             false);
     } else {
         vn(
