@@ -49,8 +49,8 @@ struct AllanOptions {
     int threads = 0;                // 0: std::thread::hardware_concurrency(); 1: on the calling thread
 };
 
-// One curve. All vectors have one entry per cluster size, in the order of `m` (ascending for the built-in
-// grids).
+// One curve. All vectors have one entry per cluster size, ascending in m; ciLow, ciHigh, edf and noiseType
+// are empty when AllanOptions::confidence is false.
 struct AllanCurve {
     Deviation kind = Deviation::OADEV;
     double tau0 = 1.0;                 // s
