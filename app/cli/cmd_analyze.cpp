@@ -191,7 +191,11 @@ int runAnalyze(const QStringList& args) {
         noise = nm;
     }
 
-    auto result = recording::readGyroLog(pos.first().toStdString());
+    // The estimators use every sample's own t_s, so a hole in the stream (a recorded device fault, after which
+    // the experiment engine repeats the position) is not an error for them (issue #7).
+    recording::ReadOptions readOptions;
+    readOptions.allowNonUniform = true;
+    auto result = recording::readGyroLog(pos.first().toStdString(), readOptions);
     if (auto* err = std::get_if<recording::LogError>(&result))
         return fail(command, QString::fromStdString(err->message), BadInput);
     const recording::GyroLog& log = std::get<recording::GyroLog>(result);
