@@ -43,7 +43,8 @@ QJsonObject parametersJson(const PlanPrediction& p) {
         o.insert(QStringLiteral("sweeps"), p.parameters.sweeps);
         o.insert(QStringLiteral("order"),
                  p.parameters.sweeps >= 2 ? QStringLiteral("forward-then-back") : QStringLiteral("forward"));
-        o.insert(QStringLiteral("drift_term"), QStringLiteral("linear"));
+        o.insert(QStringLiteral("analysis"),
+                 QStringLiteral("GLS fit with this noise model (analyze --sensor)"));
         break;
     case Scheme::Continuous:
         o.insert(QStringLiteral("rotation_rate_dps"), p.parameters.rotation_rate_dps);

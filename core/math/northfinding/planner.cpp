@@ -100,23 +100,25 @@ double predictSigmaDeg(const SchemeParameters& p, const NoiseModel& noise, doubl
         const double vs = 0.25 * (cov(3, 3) + cov(1, 1) - 2.0 * cov(1, 3));
         return units::radToDeg(rmsHeadingSigma(vc, vs, a));
     }
-    // N-position: the GLS fit on [cos, -sin, 1, t] (the default linear drift term), covariance (X^T S^-1
-    // X)^-1.
-    Eigen::MatrixXd x(d, 4);
+    // N-position: the GLS fit on [cos, -sin, 1] with the noise model (what estimateFit does with a model: its
+    // Auto drift adds a time term only for a rate ramp), covariance (X^T S^-1 X)^-1.
+    const int cols = noise.rate_ramp_deg_per_h2 > 0.0 ? 4 : 3;
+    Eigen::MatrixXd x(d, cols);
     const double tmid = 0.5 * t;
     for (int i = 0; i < d; ++i) {
         const double th = units::degToRad(angles[i]);
         x(i, 0) = std::cos(th);
         x(i, 1) = -std::sin(th);
         x(i, 2) = 1.0;
-        x(i, 3) = (0.5 * (iv[i].begin_s + iv[i].end_s) - tmid) / units::secondsPerHour;
+        if (cols > 3)
+            x(i, 3) = (0.5 * (iv[i].begin_s + iv[i].end_s) - tmid) / units::secondsPerHour;
     }
     Eigen::LLT<Eigen::MatrixXd> llt(cov);
     if (llt.info() != Eigen::Success)
         return kInf;
     const Eigen::MatrixXd xw = llt.matrixL().solve(x);
     const Eigen::MatrixXd info = xw.transpose() * xw;
-    const Eigen::MatrixXd cb = info.ldlt().solve(Eigen::MatrixXd::Identity(4, 4));
+    const Eigen::MatrixXd cb = info.ldlt().solve(Eigen::MatrixXd::Identity(cols, cols));
     return units::radToDeg(rmsHeadingSigma(cb(0, 0), cb(1, 1), a));
 }
 
@@ -161,7 +163,7 @@ PlanPrediction predictScheme(const SchemeParameters& p, const PlanRequest& reque
         std::snprintf(buf, sizeof buf, "0/90/180/270 deg, %.0f s per move", p.overhead_s);
         break;
     case Scheme::NPosition:
-        std::snprintf(buf, sizeof buf, "%d positions x %d sweep(s)%s, %.0f s per move, linear drift term",
+        std::snprintf(buf, sizeof buf, "%d positions x %d sweep(s)%s, %.0f s per move",
                       std::max(3, p.positions), std::max(1, p.sweeps),
                       p.sweeps >= 2 ? " (alternating forward and back)" : "", p.overhead_s);
         break;

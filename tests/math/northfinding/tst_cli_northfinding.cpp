@@ -90,12 +90,17 @@ private slots:
         QCOMPARE(o.value("method").toString(), QStringLiteral("fit"));
         const double h = o.value("heading_deg").toDouble(), s = o.value("sigma_deg").toDouble();
         // 7200 - 72 * 5 s of dwell: the white-noise sigma 0.45 sqrt(2 / 1.9 h) / 13.09 rad = 2.02 deg,
-        // inflated by sqrt(chi2 / dof) when the residuals are larger than the dwells' scatter predicts (never
-        // deflated).
+        // inflated by sqrt(chi2 / dof) when the residuals exceed the dwells' scatter, or (significant excess)
+        // replaced by a GLS with a fitted bias instability; never below the white value.
         const double chi2 = o.value("chi2_per_dof").toDouble();
         QCOMPARE(o.value("sigma_basis").toString(), QStringLiteral("residuals"));
-        QVERIFY2(std::fabs(s / (2.02 * std::sqrt(std::max(1.0, chi2))) - 1.0) < 0.03,
-                 qPrintable(QString("sigma %1 chi2/dof %2").arg(s).arg(chi2)));
+        bool fittedFlicker = false;
+        for (const auto& d : o.value("diagnostics").toArray())
+            fittedFlicker = fittedFlicker || d.toString().contains("bias instability");
+        QVERIFY2(s >= 0.97 * 2.02, qPrintable(QString::number(s)));
+        if (!fittedFlicker)
+            QVERIFY2(std::fabs(s / (2.02 * std::sqrt(std::max(1.0, chi2))) - 1.0) < 0.03,
+                     qPrintable(QString("sigma %1 chi2/dof %2").arg(s).arg(chi2)));
         QVERIFY(std::fabs(headingError(h, 123.0)) < 4.0 * s);
         QCOMPARE(o.value("positions").toArray().size(), 72);
         const QJsonObject p = o.value("positions").toArray().at(0).toObject();
