@@ -251,7 +251,7 @@ void setupTable(const ReportModel& m, Html& h, Target t) {
     if (!m.planSummary.isEmpty())
         plan += QStringLiteral(": ") + esc(m.planSummary);
     h << kvRow(QStringLiteral("Plan"), plan);
-    if (std::isfinite(m.trueHeading_deg))
+    if (std::isfinite(m.trueHeading_deg) && !m.isStatic)
         h << kvRow(
             QStringLiteral("Simulated heading"),
             QStringLiteral("%1° (the truth of this simulated run)").arg(formatHeading(m.trueHeading_deg)));
@@ -438,7 +438,9 @@ QString buildHtml(const ReportModel& m, const std::vector<ReportPlot>& plots, Ta
     methodsTable(m, h, t);
     setupTable(m, h, t);
     diagnostics(m, h);
-    if (!plots.empty())
+    // On paper each plot carries its own title; a lone "Plots" heading would be stranded when the first plot
+    // moves to the next page.
+    if (!plots.empty() && t == Target::Web)
         h << QStringLiteral("<h2>Plots</h2>");
     for (size_t i = 0; i < plots.size(); ++i) {
         if (t == Target::Web)

@@ -238,7 +238,7 @@ void readSession(const QJsonObject& s, ReportModel* m) {
                 for (auto it = o.constBegin(); it != o.constEnd(); ++it)
                     if (!it->isObject() && !it->isArray())
                         rest << QStringLiteral("%1 %2").arg(it.key(), it->toVariant().toString());
-                d.identity = rest.join(QStringLiteral(", "));
+                d.model = rest.join(QStringLiteral(", "));
             }
         } else {
             d.identity = v.toVariant().toString();
@@ -391,10 +391,12 @@ void computeAllan(ReportModel* m) {
         a.fittedDev = fit.fittedDev;
         a.chi2PerDof = fit.chi2PerDof;
     }
-    if (!m->isStatic)
-        a.message = (a.message.isEmpty() ? QString() : a.message + QLatin1Char(' ')) +
-                    QStringLiteral(
-                        "Dwell samples with each dwell's mean removed, up to a third of the shortest dwell.");
+    if (!m->isStatic) {
+        if (!a.message.isEmpty() && !a.message.endsWith(QLatin1Char('.')))
+            a.message += QLatin1Char('.');
+        a.message += QStringLiteral(
+            " Dwell samples with each dwell's mean removed, up to a third of the shortest dwell.");
+    }
 }
 
 // The noise model the planner's prediction is drawn with: this session's Allan fit, else the sensor preset.
