@@ -314,7 +314,8 @@ private slots:
         qInfo("fit 36x2: rms %.3f deg (limit %.3f), mean sigma %.3f, coverage %.1f %%, runs %d", st.rms,
               limit, st.meanSigma, 100.0 * st.coverage, st.runs);
         QVERIFY(std::fabs(st.rms / limit - 1.0) < 0.10);
-        // Residual-based sigma never goes below the dwells' white-noise value (inflation only): a little above it.
+        // Residual-based sigma never goes below the dwells' white-noise value (inflation only): a little
+        // above it.
         QVERIFY(st.meanSigma / limit > 0.98 && st.meanSigma / limit < 1.12);
         QVERIFY(st.coverage >= 0.92 && st.coverage <= 0.98);
         for (int q = 0; q < 4; ++q) {
