@@ -21,16 +21,15 @@
 
 namespace northseek::experiment {
 
-HeadingEstimate estimateForPlan(const Plan& plan, const std::vector<Sample>& dwellSamples,
-                                double latitudeDeg) {
+HeadingEstimate estimateForPlan(const Plan& plan, const std::vector<Sample>& samples, double latitudeDeg) {
     if (plan.scheme == Scheme::Continuous) {
         northfinding::ContinuousOptions o;
         o.latitude_deg = latitudeDeg;
-        return northfinding::estimateContinuous(dwellSamples, o);
+        return northfinding::estimateContinuous(samples, o);
     }
     northfinding::FitOptions o;
     o.latitude_deg = latitudeDeg;
-    return northfinding::estimateFit(dwellSamples, o);
+    return northfinding::estimateFit(samples, o);
 }
 
 namespace {
@@ -358,7 +357,7 @@ bool Experiment::start(QString* error) {
         d->result = seq->lastEstimate();
         if (st == Sequencer::State::Done && seq->plan().scheme != Scheme::Static)
             d->session.insert(QStringLiteral("results"),
-                              resultsPerMethod(seq->plan(), seq->dataSamples(), m_config.latitude_deg));
+                              resultsPerMethod(seq->plan(), seq->recordedSamples(), m_config.latitude_deg));
         d->session.insert(QStringLiteral("state"), Sequencer::stateName(st));
         d->session.insert(QStringLiteral("end_time"), isoNow());
         if (!message.isEmpty())
@@ -419,22 +418,28 @@ Replay::Replay(QObject* parent) : QObject(parent), d(std::make_unique<Impl>()) {
                               d->samples.begin() + static_cast<long>(end));
         d->next = end;
         if (!batch.isEmpty()) {
+            bool positionDone = false;
             for (const Sample& s : batch) {
-                if (s.phase == Phase::Dwell) {
-                    d->data.push_back(s);
-                } else if (s.position != d->lastPosition && d->lastPosition >= 0 && !d->data.empty() &&
-                           d->data.back().position == d->lastPosition) {
+                // A dwell is complete when the stream leaves it (the next move, or the next position).
+                const bool inDwell = s.phase == Phase::Dwell;
+                if (d->lastPosition >= 0 && (!inDwell || s.position != d->lastPosition)) {
                     ++d->positions;
+                    positionDone = true;
+                    d->lastPosition = -1;
                 }
-                d->lastPosition = s.phase == Phase::Dwell ? s.position : d->lastPosition;
+                d->data.push_back(s); // the estimators take the stream as recorded, like analyze
+                if (inDwell)
+                    d->lastPosition = s.position;
             }
             const double tLast = batch.last().t_s;
             while (d->nextEvent < d->events.size() &&
                    (!std::isfinite(d->events[d->nextEvent].t_s) || d->events[d->nextEvent].t_s <= tLast))
                 emit eventRaised(d->events[d->nextEvent++]);
             emit samplesReady(batch);
-            emit progress(std::max(d->lastPosition, 0), static_cast<int>(planSteps(d->plan).size()),
-                          tLast - t0, d->samples.back().t_s - tLast);
+            if (positionDone && d->positions >= 2 && d->plan.scheme == Scheme::Positions)
+                emit estimateUpdated(estimateForPlan(d->plan, d->data, d->latitude));
+            emit progress(d->positions, static_cast<int>(planSteps(d->plan).size()), tLast - t0,
+                          d->samples.back().t_s - tLast);
         }
         if (d->next >= d->samples.size()) {
             d->timer.stop();
@@ -512,6 +517,7 @@ bool Replay::open(const QString& path, double latitudeDeg, QString* error) {
     d->next = 0;
     d->nextEvent = 0;
     d->lastPosition = -1;
+    d->positions = 0;
     return true;
 }
 

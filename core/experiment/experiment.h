@@ -62,9 +62,9 @@ struct ExperimentConfig {
 
 // The `analyze` default on a session, used for the live estimate and the final result, so the result `run`
 // prints is what `northseek-cli analyze SESSION_DIR` prints: the N-position fit for positions plans, the
-// continuous-rotation regression for continuous plans.
-HeadingEstimate estimateForPlan(const Plan& plan, const std::vector<Sample>& dwellSamples,
-                                double latitudeDeg);
+// continuous-rotation regression for continuous plans. `samples` is the stream as recorded (all phases): the
+// estimators find the dwells themselves, exactly as they do in samples.csv.
+HeadingEstimate estimateForPlan(const Plan& plan, const std::vector<Sample>& samples, double latitudeDeg);
 
 class Experiment : public QObject {
     Q_OBJECT

@@ -311,6 +311,7 @@ void Sequencer::markAndRoute(Sample& s) {
         break;
     }
     m_out.append(s);
+    m_stream.push_back(s);
 
     switch (m_state) {
     case State::WarmUp:
@@ -404,7 +405,9 @@ void Sequencer::updateEstimate(bool final) {
         return;
     if (m_plan.scheme == Scheme::Positions && m_positionsDone < 2 && !final)
         return;
-    HeadingEstimate e = m_opt.estimator(m_data, final);
+    // The whole recorded stream, not just its dwell samples: the estimator splits it into dwells exactly as
+    // `analyze` splits samples.csv (a dwell interrupted by a fault and repeated is two dwells, not one).
+    HeadingEstimate e = m_opt.estimator(m_stream, final);
     m_estimate = e;
     if (e.valid)
         raise(QStringLiteral("estimate"),

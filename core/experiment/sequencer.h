@@ -48,7 +48,7 @@ public:
     // Heading from the data-phase samples so far (`final` true once, at the end). The experiment facade
     // passes the north-finding estimator; without one the sequencer still runs and records, but estimates
     // nothing.
-    using Estimator = std::function<HeadingEstimate(const std::vector<Sample>& dwellSamples, bool final)>;
+    using Estimator = std::function<HeadingEstimate(const std::vector<Sample>& recorded, bool final)>;
 
     struct Options {
         double reconnectTimeoutS = 30.0; // host seconds to wait for a faulted device before failing
@@ -72,7 +72,8 @@ public:
     double lastTimeS() const { return m_lastT; } // gyro time of the last sample (NaN before any)
     double elapsedS() const;                     // gyro time since the first recorded sample
     double remainingS() const;                   // gyro time the plan still needs (without table travel)
-    const std::vector<Sample>& dataSamples() const { return m_data; } // every dwell-phase sample so far
+    const std::vector<Sample>& dataSamples() const { return m_data; }       // every dwell-phase sample so far
+    const std::vector<Sample>& recordedSamples() const { return m_stream; } // everything emitted so far
     // White-noise extrapolation of the live sigma to the plan's target: T * (sigma / target)^2 - T, from
     // sigma = ARW sqrt(2/T) / A (METHOD.md section 4). NaN without a target or an estimate.
     double timeToTargetS() const;
@@ -150,6 +151,7 @@ private:
     double m_lastLiveEstimateT = 0.0;
     std::vector<double> m_settleRates; // settle_detect: rates since the settle began
     std::vector<Sample> m_data;
+    std::vector<Sample> m_stream;
     QVector<Sample> m_out; // marked samples of the batch being processed, not yet emitted
     int m_positionsDone = 0;
     HeadingEstimate m_estimate;

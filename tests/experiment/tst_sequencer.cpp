@@ -1,6 +1,7 @@
 // The sequencer's state machine, driven by the model bench (GyroModel + TurntableModel on one simulated
 // clock): phases and positions on every sample, dwell and settle counted in gyro samples, pause/fault/repeat,
 // abort, failures with reasons, continuous rotation, warm-up, settle detection.
+#include "core/experiment/experiment.h"
 #include "core/experiment/model_bench.h"
 #include "core/experiment/sequencer.h"
 
@@ -339,6 +340,37 @@ private slots:
         QCOMPARE(bench.run(seq), State::Done);
         const long settle = rec.count(Phase::Settle, 1);
         QVERIFY2(settle >= 100 && settle < 3000, qPrintable(QString::number(settle)));
+    }
+
+    // The live estimate after every position (from the second on) and at the end; stop-at-target ends the run
+    // as soon as the live sigma reaches the plan's target, with the time-to-target extrapolation reaching 0.
+    void liveEstimateAndStopAtTarget() {
+        std::vector<double> angles;
+        for (int i = 0; i < 36; ++i)
+            angles.push_back(10.0 * i);
+        Plan p = positionsPlan(angles, 20.0, 1.0);
+        p.target_sigma_deg = 3.0;
+        Sequencer::Options o;
+        o.estimator = [p](const std::vector<Sample>& d, bool) { return estimateForPlan(p, d, 29.5); };
+        Sequencer seq(p, o);
+        Recorder rec(seq);
+        std::vector<HeadingEstimate> live;
+        connect(&seq, &Sequencer::estimateUpdated, this,
+                [&live](const HeadingEstimate& e) { live.push_back(e); });
+        ModelBenchOptions bo = benchOptions(200.0);
+        bo.sensor = *sensorPreset("adis16495"); // ARW limit: sigma = 3 deg after ~124 s (6-10 positions)
+        ModelBench bench(bo);
+        QCOMPARE(bench.run(seq), State::Done);
+        QVERIFY(rec.hasEvent("info", "reached the target 3 deg: stopping early"));
+        const int done = static_cast<int>(rec.dwellCount().size());
+        QVERIFY2(done > 3 && done < 36, qPrintable(QString::number(done)));
+        QCOMPARE(static_cast<int>(live.size()), done - 1 + 1); // positions 2..done, then the final one
+        QVERIFY(live.back().valid);
+        QVERIFY(live.back().sigma_deg <= 3.0);
+        QVERIFY(live[live.size() - 3].sigma_deg > 3.0);
+        QVERIFY(std::fabs(std::remainder(live.back().heading_deg - 200.0, 360.0)) <
+                4.0 * live.back().sigma_deg);
+        QCOMPARE(seq.timeToTargetS(), 0.0);
     }
 
     void staticPlanRecordsDuration() {

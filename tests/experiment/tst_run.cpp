@@ -1,0 +1,362 @@
+// End to end through the built northseek-cli: `run --sim` over real pseudo-terminals (emulators, drivers,
+// sequencer, recorder), `analyze` on the session it wrote, kill -9 in the middle of a run, a gyro hang-up
+// fault, SIGINT, `simulate`, and Replay of a recorded session.
+#include "core/experiment/experiment.h"
+#include "core/recording/gyro_log.h"
+#include "core/recording/session_reader.h"
+
+#include <QDir>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <cmath>
+#include <csignal>
+
+using namespace northseek;
+
+namespace {
+
+struct Result {
+    int exitCode = -1;
+    QByteArray out, err;
+};
+
+Result cli(const QStringList& args, int timeoutMs = 120000) {
+    QProcess p;
+    p.start(QStringLiteral(NORTHSEEK_CLI_EXE), args);
+    Result r;
+    if (!p.waitForFinished(timeoutMs)) {
+        p.kill();
+        p.waitForFinished();
+        r.err = "timed out";
+        return r;
+    }
+    r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2;
+    r.out = p.readAllStandardOutput();
+    r.err = p.readAllStandardError();
+    return r;
+}
+
+QJsonObject json(const QByteArray& b) {
+    return QJsonDocument::fromJson(b).object();
+}
+
+// Heading error folded into [-180, 180).
+double angleError(double a, double b) {
+    return std::remainder(a - b, 360.0);
+}
+
+QString writePlan(const QTemporaryDir& dir, const QString& name, const QJsonObject& plan) {
+    const QString path = dir.filePath(name);
+    QFile f(path);
+    f.open(QIODevice::WriteOnly);
+    f.write(QJsonDocument(plan).toJson());
+    return path;
+}
+
+QJsonObject thirtySix(double dwell, double settle) {
+    QJsonArray angles;
+    for (int i = 0; i < 36; ++i)
+        angles.append(10.0 * i);
+    return QJsonObject{{"name", "36-position"}, {"scheme", "positions"}, {"positions_deg", angles},
+                       {"dwell_s", dwell},      {"settle_s", settle},    {"sweeps", 1}};
+}
+
+QJsonObject fourPositions(double dwell, double settle) {
+    return QJsonObject{{"name", "four"},
+                       {"scheme", "positions"},
+                       {"positions_deg", QJsonArray{0, 90, 180, 270}},
+                       {"dwell_s", dwell},
+                       {"settle_s", settle}};
+}
+
+QVector<experiment::Event> events(const QString& dir) {
+    QVector<experiment::Event> ev;
+    QString error;
+    if (!recording::readSessionEvents(dir, &ev, &error))
+        qWarning("%s", qPrintable(error));
+    return ev;
+}
+
+bool hasEvent(const QVector<experiment::Event>& ev, const QString& kind, const QString& text) {
+    for (const auto& e : ev)
+        if (e.kind == kind && e.message.contains(text))
+            return true;
+    return false;
+}
+
+// run's result and analyze's result describe the same computation on the same samples: every key analyze
+// prints must be there, with the same value (run adds session_dir and state).
+void compareWithAnalyze(const QJsonObject& run, const QString& sessionDir) {
+    const Result a = cli({"analyze", sessionDir, "--json"});
+    QVERIFY2(a.exitCode == 0, a.err.constData());
+    QJsonObject an = json(a.out);
+    QVERIFY(!an.isEmpty());
+    QStringList differ;
+    for (auto it = an.constBegin(); it != an.constEnd(); ++it) {
+        if (it.key() == QLatin1String("file") || it.key() == QLatin1String("session_dir"))
+            continue;
+        if (run.value(it.key()) != it.value())
+            differ << it.key();
+    }
+    QVERIFY2(differ.isEmpty(), qPrintable("run and analyze differ in: " + differ.join(", ")));
+    QCOMPARE(an.value("heading_deg").toDouble(), run.value("heading_deg").toDouble());
+}
+
+} // namespace
+
+class TestRun : public QObject {
+    Q_OBJECT
+private slots:
+    // The paper's 36 positions, short dwells: run's result == analyze(session) exactly, heading within its
+    // 95 % interval of the simulated truth.
+    void thirtySixPositionsRunEqualsAnalyze() {
+        QTemporaryDir tmp;
+        const QString plan = writePlan(tmp, "p36.json", thirtySix(20.0, 2.0));
+        const Result r =
+            cli({"run", "--plan", plan, "--sim", "--sim-heading", "123.4", "--sim-seed", "7", "--accel",
+                 "200", "--latitude", "29.5", "--out", tmp.filePath("out"), "--json", "--quiet"});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        const QJsonObject res = json(r.out);
+        const QString dir = res.value("session_dir").toString();
+        QVERIFY2(recording::isSessionDir(dir), qPrintable(dir));
+        QCOMPARE(res.value("state").toString(), QStringLiteral("done"));
+        QCOMPARE(res.value("positions").toArray().size(), 36);
+        const double err = angleError(res.value("heading_deg").toDouble(), 123.4);
+        const double sigma = res.value("sigma_deg").toDouble();
+        qInfo("36-position run: heading %.3f deg, sigma %.3f deg, error %.3f deg (%.2f sigma)",
+              res.value("heading_deg").toDouble(), sigma, err, err / sigma);
+        QVERIFY(sigma > 0.0 && sigma < 20.0);
+        // The serial path's timing makes each run a different sample of the noise: 3 sigma keeps false alarms
+        // at 0.3 %.
+        QVERIFY2(std::fabs(err) <= 3.0 * sigma, qPrintable(QString::number(err)));
+        compareWithAnalyze(res, dir);
+
+        recording::SessionInfo info;
+        QString error;
+        QVERIFY(recording::readSessionInfo(dir, &info, &error));
+        QCOMPARE(info.state, QStringLiteral("done"));
+        QVERIFY(info.json.value("results").toArray().size() >= 1);
+        QVERIFY(!info.json.value("devices")
+                     .toObject()
+                     .value("gyro")
+                     .toObject()
+                     .value("identity")
+                     .toObject()
+                     .isEmpty());
+        QVERIFY(info.json.value("software").toString().startsWith("northseek "));
+        QVERIFY(!info.json.value("end_time").toString().isEmpty());
+        const auto ev = events(dir);
+        QVERIFY(hasEvent(ev, "position", "position 36/36 at 350.000 deg done"));
+        QVERIFY(hasEvent(ev, "state", "done"));
+    }
+
+    // kill -9 in the middle of a recording run: complete rows intact and contiguous, analyze still works.
+    void killedRunLeavesAReadableSession() {
+        QTemporaryDir tmp;
+        const QString dir = tmp.filePath("killed");
+        const QString plan = writePlan(tmp, "p4.json", fourPositions(60.0, 5.0));
+        QProcess p;
+        p.start(QStringLiteral(NORTHSEEK_CLI_EXE),
+                {"run", "--plan", plan, "--sim", "--sim-heading", "60", "--sim-sensor", "adis16495",
+                 "--accel", "100", "--latitude", "29.5", "--session-dir", dir, "--json"});
+        QVERIFY(p.waitForStarted());
+        // Wait until two positions are done (the run prints its progress per position on stderr).
+        QByteArray err;
+        QElapsedTimer clock;
+        clock.start();
+        while (!err.contains("position 4/4") && clock.elapsed() < 60000) {
+            p.waitForReadyRead(100);
+            err += p.readAllStandardError();
+        }
+        QVERIFY2(err.contains("position 4/4"), err.constData());
+        QTest::qWait(200); // three positions done: the recorded part has a heading
+        ::kill(static_cast<pid_t>(p.processId()), SIGKILL);
+        QVERIFY(p.waitForFinished(5000));
+        QCOMPARE(p.exitStatus(), QProcess::CrashExit);
+
+        auto log = recording::readGyroLog(dir.toStdString());
+        if (const auto* e = std::get_if<recording::LogError>(&log))
+            QFAIL(e->message.c_str());
+        const auto& samples = std::get<recording::GyroLog>(log).samples;
+        QVERIFY(samples.size() > 12000);
+        for (size_t i = 1; i < samples.size(); ++i) // contiguous 100 Hz: nothing lost in the middle
+            QVERIFY2(std::fabs(samples[i].t_s - samples[i - 1].t_s - 0.01) < 1e-6,
+                     qPrintable(QStringLiteral("hole at row %1").arg(i)));
+        recording::SessionInfo info;
+        QString error;
+        QVERIFY(recording::readSessionInfo(dir, &info, &error));
+        QCOMPARE(info.state, QStringLiteral("running")); // never closed: says so
+        // The recorded events never run ahead of the recorded samples by more than the writer's period.
+        const auto ev = events(dir);
+        QVERIFY(!ev.isEmpty());
+        double lastEventT = 0;
+        for (const auto& e : ev)
+            if (std::isfinite(e.t_s))
+                lastEventT = std::max(lastEventT, e.t_s);
+        QVERIFY(samples.back().t_s >= lastEventT - 100 * 1.0); // 1 s of host time at accel 100
+
+        const Result a = cli({"analyze", dir, "--json"});
+        QVERIFY2(a.exitCode == 0, a.err.constData());
+        const QJsonObject an = json(a.out);
+        QVERIFY(an.value("positions").toArray().size() >= 3);
+        QVERIFY(an.value("sigma_deg").toDouble() > 0.0);
+    }
+
+    // The gyro hangs up for 5 s in the middle of a dwell: the run pauses, reconnects, repeats the position
+    // and finishes with a correct heading; events.csv shows the fault and the recovery.
+    void gyroHangupIsRepeated() {
+        QTemporaryDir tmp;
+        const QString plan = writePlan(tmp, "p4.json", fourPositions(120.0, 5.0));
+        const QString dir = tmp.filePath("fault");
+        // The first dwell lasts 120 s and begins after connecting, homing and settling (5-60 s of simulated
+        // time, depending on host latency at this acceleration): t = 100 s is inside it.
+        const Result r = cli({"run", "--plan", plan, "--sim", "--sim-heading", "250", "--sim-sensor",
+                              "adis16495", "--sim-seed", "3", "--sim-fault", "gyro-hangup-at=100,for=5",
+                              "--accel", "50", "--latitude", "29.5", "--session-dir", dir, "--json"});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        const QJsonObject res = json(r.out);
+        const double err = angleError(res.value("heading_deg").toDouble(), 250.0);
+        const double sigma = res.value("sigma_deg").toDouble();
+        qInfo("hang-up run: heading %.3f deg, sigma %.3f deg, error %.3f deg",
+              res.value("heading_deg").toDouble(), sigma, err);
+        QVERIFY2(std::fabs(err) <= 3.0 * sigma, qPrintable(QString::number(err)));
+        const auto ev = events(dir);
+        int faultPosition = -2;
+        for (const auto& e : ev)
+            if (e.kind == QLatin1String("fault") && faultPosition == -2)
+                faultPosition = e.position;
+        QVERIFY2(faultPosition >= 0, "no fault event during a position");
+        QVERIFY(hasEvent(ev, "recovery", "gyro"));
+        QVERIFY(hasEvent(ev, "info", QStringLiteral("repeating position %1/4").arg(faultPosition + 1)) ||
+                hasEvent(ev, "recovery", QStringLiteral("repeating position %1/4").arg(faultPosition + 1)));
+        // The interrupted position's dwell data is complete after the repeat: at least the plan's 120 s.
+        long n = 0;
+        for (const auto& p : res.value("positions").toArray())
+            if (p.toObject().value("position").toInt() == faultPosition)
+                n += p.toObject().value("samples").toInt();
+        QVERIFY2(n >= 12000, qPrintable(QString::number(n)));
+        qInfo("fault in position %d: %ld dwell samples", faultPosition + 1, n);
+        compareWithAnalyze(res, dir);
+    }
+
+    // SIGINT stops the run cleanly: the table stops, the session is closed as "aborted" and kept.
+    void sigintKeepsTheSession() {
+        QTemporaryDir tmp;
+        const QString dir = tmp.filePath("int");
+        QProcess p;
+        p.start(QStringLiteral(NORTHSEEK_CLI_EXE),
+                {"run", "--plan", "four-position", "--sim", "--accel", "100", "--latitude", "29.5",
+                 "--session-dir", dir, "--json"});
+        QVERIFY(p.waitForStarted());
+        QByteArray err;
+        QElapsedTimer clock;
+        clock.start();
+        while (!err.contains("position 2/4") && clock.elapsed() < 60000) {
+            p.waitForReadyRead(100);
+            err += p.readAllStandardError();
+        }
+        QVERIFY2(err.contains("position 2/4"), err.constData());
+        ::kill(static_cast<pid_t>(p.processId()), SIGINT);
+        QVERIFY(p.waitForFinished(10000));
+        QCOMPARE(p.exitStatus(), QProcess::NormalExit);
+        QCOMPARE(p.exitCode(), 130);
+        const QJsonObject res = json(p.readAllStandardOutput());
+        QCOMPARE(res.value("session_dir").toString(), QDir(dir).absolutePath());
+        QCOMPARE(res.value("state").toString(), QStringLiteral("aborted"));
+        recording::SessionInfo info;
+        QString error;
+        QVERIFY(recording::readSessionInfo(dir, &info, &error));
+        QCOMPARE(info.state, QStringLiteral("aborted"));
+        QVERIFY(info.json.value("message").toString().contains("SIGINT"));
+        QVERIFY(hasEvent(events(dir), "state", "aborted"));
+        auto log = recording::readGyroLog(dir.toStdString());
+        QVERIFY(std::holds_alternative<recording::GyroLog>(log));
+    }
+
+    void usageErrors() {
+        QCOMPARE(cli({"run", "--plan", "four-position", "--latitude", "29.5", "--out", "/tmp"}).exitCode, 2);
+        const Result bad =
+            cli({"run", "--plan", "/nonexistent.json", "--sim", "--latitude", "29.5", "--out", "/tmp"});
+        QCOMPARE(bad.exitCode, 3);
+        QVERIFY(bad.err.contains("cannot open plan"));
+        QCOMPARE(bad.err.count('\n'), 1);
+        QCOMPARE(cli({"simulate", "--plan", "four-position", "--heading", "x", "--latitude", "29.5", "--out",
+                      "a.csv"})
+                     .exitCode,
+                 2);
+        const Result lat = cli({"simulate", "--plan", "four-position", "--heading", "1", "--latitude", "95",
+                                "--out", "/tmp/never.csv"});
+        QCOMPARE(lat.exitCode, 3);
+    }
+
+    // simulate: deterministic for a seed, the same format as a run, and analyze finds the heading in it.
+    void simulateIsDeterministicAndAnalyzable() {
+        QTemporaryDir tmp;
+        const QStringList common{"simulate", "--plan",   "forward-back-8", "--heading", "300", "--latitude",
+                                 "-33.9",    "--sensor", "adis16495",      "--seed",    "11"};
+        const Result a = cli(common + QStringList{"--out", tmp.filePath("a.csv")});
+        QVERIFY2(a.exitCode == 0, a.err.constData());
+        const Result b = cli(common + QStringList{"--out", tmp.filePath("b.csv")});
+        QVERIFY2(b.exitCode == 0, b.err.constData());
+        QFile fa(tmp.filePath("a.csv")), fb(tmp.filePath("b.csv"));
+        QVERIFY(fa.open(QIODevice::ReadOnly) && fb.open(QIODevice::ReadOnly));
+        const QByteArray ca = fa.readAll();
+        QVERIFY(ca.size() > 1000000);
+        QVERIFY(ca == fb.readAll());
+        QVERIFY(ca.startsWith("# latitude_deg: -33.9\n"));
+
+        const Result an = cli({"analyze", tmp.filePath("a.csv"), "--json"});
+        QVERIFY2(an.exitCode == 0, an.err.constData());
+        const QJsonObject res = json(an.out);
+        const double err = angleError(res.value("heading_deg").toDouble(), 300.0);
+        QVERIFY2(std::fabs(err) <= 3.0 * res.value("sigma_deg").toDouble(), qPrintable(QString::number(err)));
+        QCOMPARE(res.value("heading_deg").toDouble(), json(a.out).value("heading_deg").toDouble());
+
+        const Result d = cli(common + QStringList{"--out", tmp.filePath("session")});
+        QVERIFY2(d.exitCode == 0, d.err.constData());
+        QVERIFY(recording::isSessionDir(tmp.filePath("session")));
+        QFile fs(tmp.filePath("session/samples.csv"));
+        QVERIFY(fs.open(QIODevice::ReadOnly));
+        QVERIFY(fs.readAll() == ca); // the folder's samples.csv is the same file
+    }
+
+    // Replay feeds a recorded session through the same signals and recomputes the same estimate.
+    void replayReproducesTheSession() {
+        QTemporaryDir tmp;
+        const Result s = cli({"simulate", "--plan", "four-position", "--heading", "45", "--latitude", "29.5",
+                              "--sensor", "fog", "--seed", "2", "--out", tmp.filePath("s")});
+        QVERIFY2(s.exitCode == 0, s.err.constData());
+        experiment::Replay replay;
+        QString error;
+        QVERIFY2(replay.open(tmp.filePath("s"), std::nan(""), &error), qPrintable(error));
+        QCOMPARE(replay.latitudeDeg(), 29.5);
+        QCOMPARE(replay.plan().positions_deg.size(), size_t(4));
+        qint64 n = 0;
+        int events = 0;
+        HeadingEstimate last;
+        connect(&replay, &experiment::Replay::samplesReady, this,
+                [&n](const QVector<Sample>& b) { n += b.size(); });
+        connect(&replay, &experiment::Replay::eventRaised, this,
+                [&events](const experiment::Event&) { ++events; });
+        connect(&replay, &experiment::Replay::estimateUpdated, this,
+                [&last](const HeadingEstimate& e) { last = e; });
+        QSignalSpy done(&replay, &experiment::Replay::finished);
+        replay.play(0.0);
+        QVERIFY(done.wait(30000));
+        QCOMPARE(n, static_cast<qint64>(replay.samples().size()));
+        QCOMPARE(events, replay.events().size());
+        QVERIFY(events > 10);
+        QVERIFY(last.valid);
+        QCOMPARE(last.heading_deg, json(s.out).value("heading_deg").toDouble());
+    }
+};
+
+QTEST_GUILESS_MAIN(TestRun)
+#include "tst_run.moc"
