@@ -114,13 +114,16 @@ private slots:
         Result r =
             runExe(QStringLiteral(NORTHSEEK_GUI_EXE), {QStringLiteral("--accel"), QStringLiteral("-3")});
         QCOMPARE(r.exitCode, 2);
-        QVERIFY2(r.err.contains(QStringLiteral("--accel must be a number > 0")), qPrintable(r.err));
+        QVERIFY2(r.err.contains(QStringLiteral("northseek: --accel must be a number > 0 (got \"-3\")")),
+                 qPrintable(r.err));
         r = runExe(QStringLiteral(NORTHSEEK_GUI_EXE),
                    {QStringLiteral("--plan"), QStringLiteral("/no/such/plan.json")});
         QCOMPARE(r.exitCode, 3);
-        QVERIFY2(r.err.startsWith(QStringLiteral("northseek: --plan /no/such/plan.json: ")),
+        // One line of ours (Qt may add its own warnings about the environment on other lines).
+        const QStringList ours = r.err.split(QLatin1Char('\n')).filter(QStringLiteral("northseek: --plan"));
+        QCOMPARE(ours.size(), 1);
+        QVERIFY2(ours.first().startsWith(QStringLiteral("northseek: --plan /no/such/plan.json: ")),
                  qPrintable(r.err));
-        QCOMPARE(r.err.count(QLatin1Char('\n')), 1);
     }
 
     // A short four-position plan on the simulated bench at 200x: the window runs it end to end, records a
@@ -157,7 +160,8 @@ private slots:
         QVERIFY2(std::fabs(diff) < 5.0 * e.sigma_deg + 0.5,
                  qPrintable(QStringLiteral("%1 +- %2 vs %3").arg(e.heading_deg).arg(e.sigma_deg).arg(truth)));
         QVERIFY(e.sigma_deg > 0.0 && e.sigma_deg < 30.0);
-        QVERIFY(w.compass()->headingText().contains(QString::number(e.heading_deg, 'f', 0).left(2)));
+        QVERIFY(std::fabs(w.compass()->headingDeg() - std::fmod(e.heading_deg + 360.0, 360.0)) < 1e-9);
+        QVERIFY(w.compass()->headingText().startsWith(QStringLiteral("Heading ")));
         // Every stream consumer saw the run.
         QVERIFY(w.rateTimePlot()->sampleCount() > 4 * 40 * 50);
         QVERIFY(w.convergencePlot()->estimateCount() >= 1);
@@ -202,6 +206,7 @@ private slots:
             QString err;
             QVERIFY2(w.loadPlan(QStringLiteral("two-position"), &err), qPrintable(err));
             QSettings s;
+            s.setValue(QStringLiteral("devices/simulated"), false);
             s.setValue(QStringLiteral("devices/turntable/port"), QStringLiteral("/dev/pts/77"));
             s.setValue(QStringLiteral("devices/gyro/port"), QStringLiteral("/dev/ttyUSB3"));
             s.setValue(QStringLiteral("devices/gyro/protocol"), QStringLiteral("vectornav"));
