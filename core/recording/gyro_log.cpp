@@ -672,7 +672,10 @@ double metadataNumber(const GyroLog& log, const std::string& key) {
 }
 
 std::vector<double> rates(const GyroLog& log) {
-    std::vector<double> r(log.samples.size());
+    std::vector<double> r;
+    r.reserve(log.samples.size());
+    adviseHugePages(r.data(), log.samples.size() * sizeof(double));
+    r.resize(log.samples.size());
     for (std::size_t i = 0; i < r.size(); ++i)
         r[i] = log.samples[i].rate_dps;
     return r;
