@@ -79,8 +79,14 @@ QByteArray VectorNavEmulator::error(int code) const {
 QByteArray VectorNavEmulator::receive(const QByteArray& bytes) {
     QByteArray out;
     pending_ += bytes;
-    int nl;
-    while ((nl = pending_.indexOf('\n')) >= 0) {
+    for (;;) {
+        // Commands end in CR LF; a lone CR (a terminal program's Enter) or LF ends one too.
+        int nl = -1;
+        for (int i = 0; i < pending_.size() && nl < 0; ++i)
+            if (pending_[i] == '\n' || pending_[i] == '\r')
+                nl = i;
+        if (nl < 0)
+            break;
         const QByteArray line = pending_.left(nl).trimmed();
         pending_.remove(0, nl + 1);
         if (!line.isEmpty())

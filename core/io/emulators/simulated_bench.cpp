@@ -31,63 +31,52 @@ constexpr double absentReaderS = 2.0; // wall seconds without a byte read before
 
 struct Pty {
     int master = -1;
-    int slave = -1; // held open so a host can come and go without the pty disappearing
     QString path;
     QByteArray out;
-    qint64 writtenSinceCheck = 0;
-    int lastPending = 0;
-    std::chrono::steady_clock::time_point lastConsumed{};
-    bool everConsumed = false;
+    bool connected = false; // a host has the slave open
     bool isOpen() const { return master >= 0; }
-
-    // Whether a host has been reading recently: what we wrote minus what still waits in the slave's input
-    // queue.
-    bool readerActive(std::chrono::steady_clock::time_point now) {
-        if (slave < 0)
-            return false;
-        int pending = 0;
-        if (::ioctl(slave, FIONREAD, &pending) != 0)
-            pending = lastPending;
-        if (writtenSinceCheck - (pending - lastPending) > 0) {
-            lastConsumed = now;
-            everConsumed = true;
-        }
-        lastPending = pending;
-        writtenSinceCheck = 0;
-        return everConsumed && std::chrono::duration<double>(now - lastConsumed).count() < absentReaderS;
-    }
 
     bool open(QString* error) {
         char name[256] = {};
+        int slave = -1;
         if (::openpty(&master, &slave, name, nullptr, nullptr) != 0) {
             if (error)
                 *error = QStringLiteral("cannot open a pseudo-terminal: %1")
                              .arg(QString::fromLocal8Bit(std::strerror(errno)));
-            master = slave = -1;
+            master = -1;
             return false;
         }
         termios tio{};
         if (::tcgetattr(slave, &tio) == 0) {
-            ::cfmakeraw(&tio); // no echo, no line discipline: bytes as the device sends them
+            ::cfmakeraw(&tio); // no echo, no line discipline; the settings stay with the pty for later hosts
             ::tcsetattr(slave, TCSANOW, &tio);
         }
+        // The slave is closed again so that POLLHUP on the master tells whether a host has it open.
+        ::close(slave);
         ::fcntl(master, F_SETFL, ::fcntl(master, F_GETFL) | O_NONBLOCK);
         ::fcntl(master, F_SETFD, FD_CLOEXEC);
-        ::fcntl(slave, F_SETFD, FD_CLOEXEC);
         path = QString::fromLocal8Bit(name);
         out.clear();
+        connected = false;
         return true;
     }
     void close() {
         if (master >= 0)
             ::close(master);
-        if (slave >= 0)
-            ::close(slave);
-        master = slave = -1;
+        master = -1;
         out.clear();
-        everConsumed = false;
-        lastPending = 0;
-        writtenSinceCheck = 0;
+        connected = false;
+    }
+    // Updates `connected`; true when a host has just opened the port.
+    bool checkConnected() {
+        if (master < 0)
+            return false;
+        pollfd p{master, POLLOUT, 0};
+        ::poll(&p, 1, 0);
+        const bool now = !(p.revents & POLLHUP);
+        const bool opened = now && !connected;
+        connected = now;
+        return opened;
     }
     QByteArray readAll() {
         QByteArray in;
@@ -102,20 +91,16 @@ struct Pty {
         return in;
     }
     void flush() {
+        if (!connected) {
+            out.clear(); // nobody listening: what the device sends is lost, as on an unplugged line
+            return;
+        }
         while (!out.isEmpty() && master >= 0) {
             const ssize_t n = ::write(master, out.constData(), static_cast<size_t>(out.size()));
             if (n <= 0)
                 break;
-            writtenSinceCheck += n;
             out.remove(0, static_cast<int>(n));
         }
-    }
-    void discardBacklog() {
-        out.clear();
-        if (slave >= 0)
-            ::tcflush(slave, TCIFLUSH); // what the host has not read yet: gone, like an overrun UART
-        lastPending = 0;
-        writtenSinceCheck = 0;
     }
 };
 
@@ -231,8 +216,6 @@ struct SimulatedBench::Impl {
             pointLink(o.linkDir, QLatin1String(role), pty.path, &err);
             down = false;
             done = true;
-            if (&pty == &tablePty)
-                pty.out += tableEmu->powerUp();
             logEvent(QStringLiteral("%1 port re-created at %2").arg(QLatin1String(role), pty.path));
             QMetaObject::invokeMethod(q, "portRecreated", Qt::QueuedConnection,
                                       Q_ARG(QString, QLatin1String(role)), Q_ARG(QString, pty.path));
@@ -356,7 +339,8 @@ struct SimulatedBench::Impl {
         using clock = std::chrono::steady_clock;
         auto anchorWall = clock::now();
         double anchorSim = 0.0;
-        bool gyroReading = false;
+        clock::time_point blockedSince{};
+        bool blocked = false;
         while (running.load()) {
             // Host bytes are handled at the current simulated time.
             if (tablePty.isOpen()) {
@@ -386,16 +370,27 @@ struct SimulatedBench::Impl {
             }
             if (!caughtUp) {
                 // A host that reads, however slowly, makes the clock wait (an accelerated run stays the same
-                // run); when nobody has read for a while (not connected, or only talking to the turntable)
-                // the backlog is discarded, as an unread UART would lose it, and the clock goes on.
-                if (!gyroReading)
-                    gyroPty.discardBacklog();
+                // run); one that has the port open but reads nothing for absentReaderS loses the backlog, as
+                // an unread UART would, and the clock goes on.
+                if (!blocked) {
+                    blocked = true;
+                    blockedSince = now;
+                } else if (std::chrono::duration<double>(now - blockedSince).count() > absentReaderS) {
+                    gyroPty.out.clear();
+                    blocked = false;
+                }
                 anchorWall = now;
                 anchorSim = t;
+            } else {
+                blocked = false;
             }
+            // Checked after the reads, so a host that sent something is known to be there. A host opening the
+            // turntable port sees the power-up text first (GRBL resets on open through DTR).
+            if (tablePty.checkConnected())
+                tablePty.out.prepend(tableEmu->powerUp());
+            gyroPty.checkConnected();
             tablePty.flush();
             gyroPty.flush();
-            gyroReading = gyroPty.readerActive(clock::now());
             simTime.store(t);
             if (o.durationS > 0.0 && t >= o.durationS) {
                 tablePty.flush();
@@ -506,7 +501,6 @@ bool SimulatedBench::start(QString* error) {
         d->gyroPty.close();
         return fail(err);
     }
-    d->tablePty.out += d->tableEmu->powerUp();
     d->running.store(true);
     d_ = std::move(d);
     d_->thread = std::thread([raw] { raw->run(); });

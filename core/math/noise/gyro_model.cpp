@@ -86,7 +86,7 @@ double GyroModel::rateAt(double t, double table_deg, double table_rate_dps) {
             const double top = std::floor(spec_.range_dps / spec_.lsb_dps + 1e-9);
             codes = std::clamp(codes, -top, top);
         }
-        out = codes * spec_.lsb_dps;
+        out = codes * spec_.lsb_dps + 0.0; // + 0.0: no "-0.000000" in the output lines
     } else if (spec_.range_dps > 0.0) {
         out = std::clamp(out, -spec_.range_dps, spec_.range_dps);
     }
