@@ -206,7 +206,7 @@ void MainWindow::buildUi() {
     splitDockWidget(allanDock_, logDock_, Qt::Horizontal);
     tabifyDockWidget(logDock_, notesDock_);
     logDock_->raise();
-    resizeDocks({planDock_, compassDock_}, {400, 370}, Qt::Horizontal);
+    resizeDocks({planDock_, compassDock_}, {390, 400}, Qt::Horizontal);
     resizeDocks({compassDock_, convergenceDock_}, {300, 420}, Qt::Vertical);
     resizeDocks({angleDock_}, {330}, Qt::Vertical);
     resizeDocks({angleDock_, allanDock_, logDock_}, {420, 420, 300}, Qt::Horizontal);
@@ -427,6 +427,8 @@ bool MainWindow::startRun(QString* error) {
     stream_->staticPlan = plan->scheme == xp::Scheme::Static;
     if (stream_->staticPlan)
         showAllanView(); // a static run is for the Allan deviation: give it the room
+    else
+        angleDock_->show();
     stream_->plannedDurationS = xp::planDataTimeS(*plan);
     if (devices_->simulated())
         convergence_->setTrueHeading(cfg.sim.heading_deg);
@@ -515,6 +517,8 @@ bool MainWindow::openSession(const QString& path, QString* error) {
     stream_->staticPlan = runPlan_.scheme == xp::Scheme::Static;
     if (stream_->staticPlan)
         showAllanView();
+    else
+        angleDock_->show();
     stream_->plannedDurationS = xp::planDataTimeS(runPlan_);
     sessionDir_ = QFileInfo(path).isDir() ? QFileInfo(path).absoluteFilePath() : QString();
     const QJsonObject sj = replay_->sessionJson();
@@ -542,6 +546,9 @@ bool MainWindow::openSession(const QString& path, QString* error) {
 void MainWindow::showAllanView() {
     allanDock_->show();
     allanDock_->raise();
+    // A static run has no positions: its rate-vs-angle view would only take room (View menu brings it back).
+    if (stream_->staticPlan)
+        angleDock_->hide();
     // Give the Allan plot the room of the bottom row.
     resizeDocks({angleDock_, allanDock_, logDock_}, {260, 760, 260}, Qt::Horizontal);
 }

@@ -89,7 +89,12 @@ QString CompassDial::intervalText() const {
     if (sigma_ * 1.959964 >= 180.0)
         return tr("95 %: any direction");
     const int dec = decimalsFor(sigma_);
-    return tr("95 %: %1° … %2°").arg(lo_, 0, 'f', dec).arg(hi_, 0, 'f', dec);
+    // 359.97 shown with one decimal would read 360.0: show it as 0.0, the same direction.
+    auto shown = [dec](double deg) {
+        const double scale = std::pow(10.0, dec);
+        return std::round(deg * scale) / scale >= 360.0 ? 0.0 : deg;
+    };
+    return tr("95 %: %1° … %2°").arg(shown(lo_), 0, 'f', dec).arg(shown(hi_), 0, 'f', dec);
 }
 
 void CompassDial::changeEvent(QEvent* event) {
