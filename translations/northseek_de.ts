@@ -768,20 +768,20 @@ Nordsuche mit einem MEMS-Gyroskop auf einem Drehtisch.</translation>
         <translation>Schätzung ± 1σ</translation>
     </message>
     <message>
-        <source>True heading (simulation)</source>
-        <translation>Wahrer Kurs (Simulation)</translation>
-    </message>
-    <message>
         <source>Estimator 1σ</source>
         <translation>1σ des Schätzers</translation>
     </message>
     <message>
-        <source>Predicted σ (planner)</source>
-        <translation>Vorhergesagte σ (Planer)</translation>
-    </message>
-    <message>
         <source>Target</source>
         <translation>Ziel</translation>
+    </message>
+    <message>
+        <source>True heading (sim.)</source>
+        <translation>Wahrer Kurs (Sim.)</translation>
+    </message>
+    <message>
+        <source>Planner σ</source>
+        <translation>σ laut Planer</translation>
     </message>
 </context>
 <context>

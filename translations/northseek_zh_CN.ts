@@ -768,20 +768,20 @@ North finding with a MEMS gyroscope on a turntable.</source>
         <translation>估计值 ± 1σ</translation>
     </message>
     <message>
-        <source>True heading (simulation)</source>
-        <translation>真实航向（仿真）</translation>
-    </message>
-    <message>
         <source>Estimator 1σ</source>
         <translation>估计器 1σ</translation>
     </message>
     <message>
-        <source>Predicted σ (planner)</source>
-        <translation>预测 σ（规划器）</translation>
-    </message>
-    <message>
         <source>Target</source>
         <translation>目标</translation>
+    </message>
+    <message>
+        <source>True heading (sim.)</source>
+        <translation>真实航向（仿真）</translation>
+    </message>
+    <message>
+        <source>Planner σ</source>
+        <translation>规划器 σ</translation>
     </message>
 </context>
 <context>

@@ -88,9 +88,9 @@ void HeadingConvergencePlot::retranslate() {
     d_->bottom->axis(QCPAxis::atBottom)->setLabel(tr("Elapsed time (h:mm:ss)"));
     d_->estimate->setName(tr("Estimate"));
     d_->bandHi->setName(tr("Estimate ± 1σ"));
-    d_->truth->setName(tr("True heading (simulation)"));
+    d_->truth->setName(tr("True heading (sim.)"));
     d_->sigma->setName(tr("Estimator 1σ"));
-    d_->predicted->setName(tr("Predicted σ (planner)"));
+    d_->predicted->setName(tr("Planner σ"));
     d_->target->setName(tr("Target"));
 }
 
