@@ -12,13 +12,18 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <thread>
 
 #if defined(__linux__)
 #include <sys/mman.h>
+#endif
+#if defined(__unix__)
+#include <unistd.h>
 #endif
 
 namespace northseek::recording {
@@ -258,19 +263,38 @@ void prefault(void* p, std::size_t bytes, unsigned threads) {
 #endif
 }
 
-// The mapped file is read once, front to back, by each chunk's thread: map its page tables up front.
-void adviseSequential(const void* p, std::size_t bytes) {
-#if defined(__linux__)
-    void* q = const_cast<void*>(p);
-#if defined(MADV_POPULATE_READ)
-    if (madvise(q, bytes, MADV_POPULATE_READ) == 0)
-        return;
+// Reads `bytes` bytes of the open file into buf: positional reads in two halves on two threads where
+// available (the kernel's copy out of the page cache is the cost), else plain QFile reads.
+bool readWhole(QFile& file, char* buf, std::size_t bytes) {
+#if defined(__unix__)
+    const int fd = file.handle();
+    if (fd >= 0) {
+        auto readRange = [fd, buf](std::size_t from, std::size_t to) {
+            while (from < to) {
+                const ssize_t got = ::pread(fd, buf + from, to - from, static_cast<off_t>(from));
+                if (got <= 0)
+                    return false;
+                from += static_cast<std::size_t>(got);
+            }
+            return true;
+        };
+        if (bytes < (std::size_t(8) << 20))
+            return readRange(0, bytes);
+        bool second = false;
+        std::thread t([&] { second = readRange(bytes / 2, bytes); });
+        const bool first = readRange(0, bytes / 2);
+        t.join();
+        return first && second;
+    }
 #endif
-    madvise(q, bytes, MADV_SEQUENTIAL);
-#else
-    (void)p;
-    (void)bytes;
-#endif
+    std::size_t done = 0;
+    while (done < bytes) {
+        const qint64 got = file.read(buf + done, static_cast<qint64>(bytes - done));
+        if (got <= 0)
+            return false;
+        done += static_cast<std::size_t>(got);
+    }
+    return true;
 }
 
 // Newlines (plus a last line without one). A plain byte count vectorizes; memchr per line pays a call per
@@ -377,18 +401,21 @@ std::variant<GyroLog, LogError> readGyroLog(const std::string& pathIn, const Rea
     if (!file.open(QIODevice::ReadOnly))
         return makeError(path, 0, "cannot open: " + file.errorString().toStdString());
     const qint64 size = file.size();
-    QByteArray fallback;
+    // Read the whole file into one buffer on huge pages (two threads, positional reads). Scanning a private
+    // buffer is ~5x faster here than scanning a mapping of the page cache (4 kB pages: a TLB miss every 4
+    // kB).
+    std::unique_ptr<char, void (*)(void*)> buffer(nullptr, std::free);
     const char* data = nullptr;
     if (size > 0) {
-        uchar* mapped = file.map(0, size);
-        if (mapped) {
-            data = reinterpret_cast<const char*>(mapped);
-            if (size > (1 << 22))
-                adviseSequential(data, static_cast<std::size_t>(size));
-        } else {
-            fallback = file.readAll();
-            data = fallback.constData();
-        }
+        constexpr std::size_t huge = std::size_t(2) << 20;
+        const std::size_t want = static_cast<std::size_t>(size);
+        buffer.reset(static_cast<char*>(std::aligned_alloc(huge, (want + huge - 1) / huge * huge)));
+        if (!buffer)
+            return makeError(path, 0, "file too large to read into memory");
+        adviseHugePages(buffer.get(), want);
+        if (!readWhole(file, buffer.get(), want))
+            return makeError(path, 0, "cannot read: " + file.errorString().toStdString());
+        data = buffer.get();
     }
     const std::size_t n = static_cast<std::size_t>(std::max<qint64>(0, size));
     const char* end = data + n;
