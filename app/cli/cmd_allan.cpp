@@ -126,6 +126,7 @@ int runAllan(const QStringList& args) {
     }
     ro.rateColumn = parser.value(column).toStdString();
     ro.allowNonUniform = parser.isSet(nonUniform);
+    ro.ratesOnly = true;
     // Progress on the terminal only when reading takes over a second.
     QElapsedTimer clock;
     clock.start();
@@ -143,8 +144,8 @@ int runAllan(const QStringList& args) {
         std::fprintf(stderr, "\n");
     if (auto* err = std::get_if<recording::LogError>(&result))
         return fail(command, QString::fromStdString(err->message), BadInput);
-    const recording::GyroLog& log = std::get<recording::GyroLog>(result);
-    const std::vector<double> rates = recording::rates(log);
+    recording::GyroLog& log = std::get<recording::GyroLog>(result);
+    const std::vector<double> rates = std::move(log.rates_dps); // ratesOnly: no Sample array at all
 
     const long maxM = allan::maxClusterSize(*kind, rates.size());
     const auto grid = allan::parseTauGrid(gridSpec, maxM, &gridError);

@@ -309,7 +309,32 @@ std::size_t countLines(const char* b, const char* e) {
     return n;
 }
 
-void parseChunk(Chunk& ch, const RowParser& parser, Sample* out,
+// Where parsed rows go: the Sample array, or (ratesOnly) just the rate and time columns.
+struct Sink {
+    Sample* samples = nullptr;
+    double* rate = nullptr;
+    double* time = nullptr; // may be null in ratesOnly mode without a t_s column
+    void put(std::size_t i, const Sample& s) const {
+        if (samples) {
+            samples[i] = s;
+        } else {
+            rate[i] = s.rate_dps;
+            if (time)
+                time[i] = s.t_s;
+        }
+    }
+    void move(std::size_t to, std::size_t from, std::size_t count) const {
+        if (samples)
+            std::memmove(static_cast<void*>(samples + to), static_cast<const void*>(samples + from),
+                         count * sizeof(Sample));
+        if (rate)
+            std::memmove(rate + to, rate + from, count * sizeof(double));
+        if (time)
+            std::memmove(time + to, time + from, count * sizeof(double));
+    }
+};
+
+void parseChunk(Chunk& ch, const RowParser& parser, const Sink& out,
                 const std::function<void(double)>* progress) {
     const char* p = ch.begin;
     long line = ch.firstLine;
@@ -323,8 +348,7 @@ void parseChunk(Chunk& ch, const RowParser& parser, Sample* out,
             text.remove_suffix(1);
         const std::string_view t = trim(text);
         if (!t.empty() && t.front() != '#') {
-            Sample& s = out[ch.firstRow + row];
-            s = Sample{};
+            Sample s;
             std::string problem = parser.parse(text, s);
             if (!problem.empty()) {
                 ch.errorLine = line;
@@ -333,6 +357,7 @@ void parseChunk(Chunk& ch, const RowParser& parser, Sample* out,
                 return;
             }
             s.seq = static_cast<std::uint64_t>(ch.firstRow + row); // provisional; renumbered after compaction
+            out.put(ch.firstRow + row, s);
             ++row;
         }
         ++line;
@@ -566,17 +591,33 @@ std::variant<GyroLog, LogError> readGyroLog(const std::string& pathIn, const Rea
         chunks[i].firstRow = totalLines;
         totalLines += lines[i];
     }
-    log.samples.reserve(totalLines);
-    adviseHugePages(log.samples.data(), totalLines * sizeof(Sample));
-    prefault(log.samples.data(), totalLines * sizeof(Sample), threads);
-    log.samples.resize(totalLines);
+    std::vector<double> times; // ratesOnly with t_s: the time column, for the checks below
+    Sink sink;
+    if (options.ratesOnly) {
+        log.rates_dps.reserve(totalLines);
+        adviseHugePages(log.rates_dps.data(), totalLines * sizeof(double));
+        log.rates_dps.resize(totalLines);
+        sink.rate = log.rates_dps.data();
+        if (log.hasTime) {
+            times.reserve(totalLines);
+            adviseHugePages(times.data(), totalLines * sizeof(double));
+            times.resize(totalLines);
+            sink.time = times.data();
+        }
+    } else {
+        log.samples.reserve(totalLines);
+        adviseHugePages(log.samples.data(), totalLines * sizeof(Sample));
+        prefault(log.samples.data(), totalLines * sizeof(Sample), threads);
+        log.samples.resize(totalLines);
+        sink.samples = log.samples.data();
+    }
     const RowParser parser{layout};
     {
         const std::function<void(double)>* prog = options.progress ? &options.progress : nullptr;
         std::vector<std::thread> pool;
         for (unsigned i = 1; i < threads; ++i)
-            pool.emplace_back([&, i] { parseChunk(chunks[i], parser, log.samples.data(), nullptr); });
-        parseChunk(chunks[0], parser, log.samples.data(), prog);
+            pool.emplace_back([&, i] { parseChunk(chunks[i], parser, sink, nullptr); });
+        parseChunk(chunks[0], parser, sink, prog);
         for (auto& t : pool)
             t.join();
     }
@@ -587,12 +628,15 @@ std::variant<GyroLog, LogError> readGyroLog(const std::string& pathIn, const Rea
     std::size_t rows = 0;
     for (const auto& ch : chunks) {
         if (ch.firstRow != rows)
-            std::memmove(static_cast<void*>(log.samples.data() + rows),
-                         static_cast<const void*>(log.samples.data() + ch.firstRow),
-                         ch.rows * sizeof(Sample));
+            sink.move(rows, ch.firstRow, ch.rows);
         rows += ch.rows;
     }
-    log.samples.resize(rows);
+    if (options.ratesOnly) {
+        log.rates_dps.resize(rows);
+        times.resize(std::min(times.size(), rows));
+    } else {
+        log.samples.resize(rows);
+    }
     if (options.progress)
         options.progress(1.0);
 
@@ -636,31 +680,31 @@ std::variant<GyroLog, LogError> readGyroLog(const std::string& pathIn, const Rea
         return lastLine;
     };
 
-    if (rows != totalLines) // rows moved by the compaction: renumber
+    if (rows != totalLines && !options.ratesOnly) // rows moved by the compaction: renumber
         for (std::size_t i = 0; i < rows; ++i)
             log.samples[i].seq = i;
     if (log.hasTime) {
-        const auto& s = log.samples;
-        const double tau0 = (s.back().t_s - s.front().t_s) / static_cast<double>(rows - 1);
+        auto t = [&](std::size_t i) { return options.ratesOnly ? times[i] : log.samples[i].t_s; };
+        const double tau0 = (t(rows - 1) - t(0)) / static_cast<double>(rows - 1);
         // A dropped sample (2 tau0) or a stall must not pass; timestamp jitter of a few per cent may. The
         // reference is the median of (up to) 4097 intervals spread over the record: one gap cannot move it.
         // One pass checks both rules and reports the first offending row.
         std::vector<double> dts;
         const std::size_t stride = std::max<std::size_t>(1, (rows - 1) / 4097);
         for (std::size_t i = 1; i < rows; i += stride)
-            dts.push_back(s[i].t_s - s[i - 1].t_s);
+            dts.push_back(t(i) - t(i - 1));
         std::nth_element(dts.begin(), dts.begin() + static_cast<std::ptrdiff_t>(dts.size() / 2), dts.end());
         const double ref = dts[dts.size() / 2];
         const double tolerance =
             options.allowNonUniform ? std::numeric_limits<double>::infinity() : 0.25 * ref;
         for (std::size_t i = 1; i < rows; ++i) {
-            const double dt = s[i].t_s - s[i - 1].t_s;
+            const double dt = t(i) - t(i - 1);
             if (dt > 0.0 && std::fabs(dt - ref) <= tolerance)
                 continue;
             char buf[200];
             if (!(dt > 0.0))
-                std::snprintf(buf, sizeof buf, "time does not increase (t_s %.9g after %.9g)", s[i].t_s,
-                              s[i - 1].t_s);
+                std::snprintf(buf, sizeof buf, "time does not increase (t_s %.9g after %.9g)", t(i),
+                              t(i - 1));
             else
                 std::snprintf(
                     buf, sizeof buf,
@@ -680,8 +724,9 @@ std::variant<GyroLog, LogError> readGyroLog(const std::string& pathIn, const Rea
         if (!(options.rateHz > 0.0) || !std::isfinite(options.rateHz))
             return makeError(path, headerLine, "no t_s column, so the sample rate must be given (--rate-hz)");
         log.tau0_s = 1.0 / options.rateHz;
-        for (std::size_t i = 0; i < rows; ++i)
-            log.samples[i].t_s = static_cast<double>(i) * log.tau0_s;
+        if (!options.ratesOnly)
+            for (std::size_t i = 0; i < rows; ++i)
+                log.samples[i].t_s = static_cast<double>(i) * log.tau0_s;
     }
     return log;
 }
@@ -699,6 +744,8 @@ double metadataNumber(const GyroLog& log, const std::string& key) {
 }
 
 std::vector<double> rates(const GyroLog& log) {
+    if (log.samples.empty())
+        return log.rates_dps;
     std::vector<double> r;
     r.reserve(log.samples.size());
     adviseHugePages(r.data(), log.samples.size() * sizeof(double));

@@ -18,6 +18,7 @@ struct GyroLog {
     std::vector<Sample> samples;                    // seq = row index
     bool hasTime = false, hasTable = false, hasTemp = false, hasPhase = false, hasPosition = false;
     double tau0_s = 0.0;                            // sample interval: from t_s, or 1 / rate_hz
+    std::vector<double> rates_dps;                  // with ReadOptions::ratesOnly: the rate column (samples empty)
 };
 
 struct ReadOptions {
@@ -25,6 +26,8 @@ struct ReadOptions {
     std::string rateColumn = "rate_dps";   // which column holds the rate (a lone unnamed column is always it)
     bool allowNonUniform = false;          // otherwise non-uniform t_s is an error
     std::function<void(double fraction)> progress; // called now and then on long reads (0..1)
+    bool ratesOnly = false;                // keep only the rates (GyroLog::rates_dps): a sixth of the memory, for
+                                           // callers that need nothing else (the Allan command); checks are the same
 };
 
 struct LogError {
@@ -40,7 +43,7 @@ std::variant<GyroLog, LogError> readGyroLog(const std::string& path, const ReadO
 // Numeric metadata helper: metadata "latitude_deg" -> 29.5; NaN when absent or not a number.
 double metadataNumber(const GyroLog& log, const std::string& key);
 
-// The rate column as a plain array (what the Allan engine takes).
+// The rate column as a plain array (what the Allan engine takes); rates_dps itself after a ratesOnly read.
 std::vector<double> rates(const GyroLog& log);
 
 } // namespace northseek::recording

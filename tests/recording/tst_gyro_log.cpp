@@ -223,6 +223,33 @@ private slots:
         expectError(readGyroLog(r), r, 195004, "time does not increase");
     }
 
+    // --- ratesOnly: the same rows, the same checks, only the rate column kept ---
+    void ratesOnlyMatchesFullRead() {
+        QByteArray csv = "t_s,rate_dps,table_deg\n";
+        for (int i = 0; i < 120000; ++i) {
+            csv += QByteArray::number(i * 0.01, 'f', 2) + ',' +
+                   QByteArray::number(0.001 * (i % 977), 'g', 12) + ",0\n";
+            if (i == 70000)
+                csv += "# pause note\n";
+        }
+        const auto p = write("ro.csv", csv);
+        ReadOptions o;
+        o.ratesOnly = true;
+        const GyroLog a = ok(readGyroLog(p, o));
+        const GyroLog b = ok(readGyroLog(p));
+        QVERIFY(a.samples.empty());
+        QCOMPARE(a.rates_dps, rates(b));
+        QCOMPARE(rates(a), rates(b));
+        QCOMPARE(a.tau0_s, b.tau0_s);
+        QByteArray back = csv;
+        back.replace(back.indexOf("1000.00,"), 8, "999.00,");
+        const auto q = write("roback.csv", back);
+        expectError(readGyroLog(q, o), q, 100003, "time does not increase");
+        const auto r = write("rolone.csv", "1\n2\n3\n");
+        o.rateHz = 10.0;
+        QCOMPARE(ok(readGyroLog(r, o)).rates_dps, (std::vector<double>{1, 2, 3}));
+    }
+
     // --- session folder ---
     void sessionFolder() {
         QDir d(dir_.path());
