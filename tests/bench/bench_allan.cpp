@@ -160,10 +160,12 @@ BENCHMARK(BM_ParseGyroLog2520kRows)->Unit(benchmark::kMillisecond)->UseRealTime(
 // What `northseek-cli allan FILE --taus log:100` does, minus process start-up and printing.
 void BM_ParseCurveFit2520kRows(benchmark::State& state) {
     const std::string& path = gyroLogCsv();
+    northseek::recording::ReadOptions ro;
+    ro.ratesOnly = true; // as the CLI reads
     for (auto _ : state) {
-        auto r = northseek::recording::readGyroLog(path);
+        auto r = northseek::recording::readGyroLog(path, ro);
         const auto& log = std::get<northseek::recording::GyroLog>(r);
-        const auto y = northseek::recording::rates(log);
+        const auto& y = log.rates_dps;
         const auto c = northseek::allan::allanDeviation(
             y, log.tau0_s,
             northseek::allan::logGrid(
