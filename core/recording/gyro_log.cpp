@@ -444,6 +444,12 @@ std::variant<GyroLog, LogError> readGyroLog(const std::string& pathIn, const Rea
     }
     const std::size_t n = static_cast<std::size_t>(std::max<qint64>(0, size));
     const char* end = data + n;
+    // The recorder ends every row with a newline, so in a session an unterminated last line is a row torn by
+    // a crash (kill -9 mid-write): drop it rather than read its cut digits as a sample. A hand-made CSV may
+    // lack the final newline, so plain files keep their last line.
+    if (info.isDir())
+        while (end > data && end[-1] != '\n')
+            --end;
 
     // --- metadata and header ---
     const char* p = data;

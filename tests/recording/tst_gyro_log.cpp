@@ -268,6 +268,21 @@ private slots:
         QCOMPARE(log.metadata.at("software_version"), std::string("0.1.0"));
         QCOMPARE(log.samples.size(), std::size_t(3));
     }
+    void sessionDropsTornLastRow() {
+        // After kill -9 the recorder's last row may be cut short ("0.03,4" of "0.03,4.25,0"): a session keeps
+        // only complete rows (no error, no cut sample), while a plain CSV without a final newline keeps its
+        // last row.
+        QDir d(dir_.path());
+        QVERIFY(d.mkpath("session-torn"));
+        const QByteArray rows = "t_s,rate_dps,table_deg\n0,1,0\n0.01,2,0\n0.02,3,0\n0.03,4";
+        write("session-torn/samples.csv", rows);
+        const GyroLog torn = ok(readGyroLog(dir_.filePath("session-torn").toStdString()));
+        QCOMPARE(torn.samples.size(), std::size_t(3));
+        QCOMPARE(torn.samples.back().rate_dps, 3.0);
+        const GyroLog plain = ok(readGyroLog(write("no-final-newline.csv", rows + ",0")));
+        QCOMPARE(plain.samples.size(), std::size_t(4));
+        QCOMPARE(plain.samples.back().rate_dps, 4.0);
+    }
 };
 
 QTEST_GUILESS_MAIN(TestGyroLog)
