@@ -44,7 +44,10 @@ QString GrblEmulator::stateName() const {
 }
 
 QByteArray GrblEmulator::status() const {
-    const double feed = std::fabs(table_->velocity_dps()) * 60.0;
+    // FS is GRBL's commanded feed: once the planner is done (Idle, Alarm) it reads 0, even while the table's
+    // mechanics still ring around the target.
+    const bool planning = state_ != State::Idle && state_ != State::Alarm;
+    const double feed = planning ? std::fabs(table_->velocity_dps()) * 60.0 : 0.0;
     return QStringLiteral("<%1|MPos:%2,0.000,0.000|FS:%3,0>\r\n")
         .arg(stateName(), QString::number(table_->position_deg(), 'f', 3), QString::number(std::lround(feed)))
         .toLatin1();
