@@ -255,22 +255,8 @@ void GrblTurntable::moveRelative(double delta) {
 }
 
 void GrblTurntable::rotateAt(double dps) {
-    if (!requireConnected("rotate"))
+    if (!acceptRotationRate(dps, QStringLiteral("its maximum ($110)")))
         return;
-    if (!std::isfinite(dps)) {
-        emit error(QStringLiteral("turntable rotation rate is not a number"));
-        return;
-    }
-    if (dps == 0.0) {
-        stop();
-        return;
-    }
-    if (std::isfinite(limits_.max_rate_dps) && std::fabs(dps) > limits_.max_rate_dps) {
-        emit error(QStringLiteral("turntable cannot rotate at %1 deg/s: its maximum ($110) is %2 deg/s")
-                       .arg(dps, 0, 'f', 3)
-                       .arg(limits_.max_rate_dps, 0, 'f', 3));
-        return;
-    }
     beginMotion(MotionKind::Rotate, 0.0, 0.0);
     const std::string j = codecs::encodeGrblJog(dps);
     line(

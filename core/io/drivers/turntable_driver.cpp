@@ -113,6 +113,27 @@ bool TurntableDriver::requireConnected(const char* action) {
     return false;
 }
 
+bool TurntableDriver::acceptRotationRate(double dps, const QString& limitName) {
+    if (!requireConnected("rotate"))
+        return false;
+    if (!std::isfinite(dps)) {
+        emit error(QStringLiteral("turntable rotation rate is not a number"));
+        return false;
+    }
+    if (dps == 0.0) {
+        stop();
+        return false;
+    }
+    if (std::isfinite(limits_.max_rate_dps) && std::fabs(dps) > limits_.max_rate_dps) {
+        emit error(QStringLiteral("turntable cannot rotate at %1 deg/s: %2 is %3 deg/s")
+                       .arg(dps, 0, 'f', 3)
+                       .arg(limitName)
+                       .arg(limits_.max_rate_dps, 0, 'f', 3));
+        return false;
+    }
+    return true;
+}
+
 double TurntableDriver::moveTimeoutFor(double distance_deg) const {
     if (settings_.moveTimeout_s > 0)
         return settings_.moveTimeout_s;

@@ -67,6 +67,9 @@ protected:
 
     // Helpers for the drivers.
     bool requireConnected(const char* action);
+    // The checks every driver's rotateAt makes first: connected, a finite rate within the limit (`limitName`
+    // says where the limit comes from), and 0 meaning stop. True when the driver should go on and rotate.
+    bool acceptRotationRate(double dps, const QString& limitName);
     void beginMotion(MotionKind kind, double target_deg, double timeout_s);
     void motionAccepted();
     void finishMotion();

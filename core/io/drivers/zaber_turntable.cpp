@@ -231,22 +231,8 @@ void ZaberTurntable::moveRelative(double delta) {
 }
 
 void ZaberTurntable::rotateAt(double dps) {
-    if (!requireConnected("rotate"))
+    if (!acceptRotationRate(dps, QStringLiteral("its maximum")))
         return;
-    if (!std::isfinite(dps)) {
-        emit error(QStringLiteral("turntable rotation rate is not a number"));
-        return;
-    }
-    if (dps == 0.0) {
-        stop();
-        return;
-    }
-    if (std::isfinite(limits_.max_rate_dps) && std::fabs(dps) > limits_.max_rate_dps) {
-        emit error(QStringLiteral("turntable cannot rotate at %1 deg/s: its maximum is %2 deg/s")
-                       .arg(dps, 0, 'f', 3)
-                       .arg(limits_.max_rate_dps, 0, 'f', 3));
-        return;
-    }
     const auto v = static_cast<long long>(std::llround(dps / 360.0 * cycle_ * settings_.zaberVelocityScale));
     startMotionCommand(MotionKind::Rotate, "move vel " + std::to_string(v), 0.0, 0.0,
                        QStringLiteral("rotation at %1 deg/s").arg(dps, 0, 'f', 3));
