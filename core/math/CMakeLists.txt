@@ -1,5 +1,5 @@
 # core/math: pure C++17 + Eigen, no Qt. Sub-rooms are separate static libraries that link northseek_math.
-add_library(northseek_math STATIC units.h angles.h angles.cpp noise_model.h noise_model.cpp)
+add_library(northseek_math STATIC units.h angles.h angles.cpp noise_model.h noise_model.cpp huge_page_allocator.h)
 target_include_directories(northseek_math PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(northseek_math PUBLIC Eigen3::Eigen)
 northseek_target_warnings(northseek_math)

@@ -2,6 +2,7 @@
 // threads. Formulas: NIST SP 1065 (Riley 2008) eq. 8, 11, 14, 15, 18, 19, 25.
 #include "core/math/allan/allan.h"
 #include "core/math/allan/noise_id.h"
+#include "core/math/huge_page_allocator.h"
 
 #include <algorithm>
 #include <atomic>
@@ -498,9 +499,9 @@ AllanCurve allanDeviation(const double* rates, std::size_t n, double tau0, const
     // which every difference removes exactly); the running sum is kept in long double across blocks and in
     // double within a block of 4096, where the partial sums stay small, so x carries no accumulated rounding.
     const double mean = sumRates(rates, static_cast<long>(n)) / static_cast<double>(n);
-    const long np = static_cast<long>(n) + 1;          // phase points
-    std::unique_ptr<double[]> xbuf(new double[n + 1]); // no zero fill: every element is written below
-    double* const x = xbuf.get();
+    const long np = static_cast<long>(n) + 1; // phase points
+    LargeVector<double> xbuf(n + 1);          // not zeroed: every element is written below
+    double* const x = xbuf.data();
     buildPhase(rates, static_cast<long>(n), mean, x);
 
     std::vector<long> m = mIn;
@@ -553,8 +554,8 @@ AllanCurve allanDeviation(const double* rates, std::size_t n, double tau0, const
     if (options.confidence)
         while (idCount < std::min(count, maxTiled) && m[idCount] <= tile)
             ++idCount;
-    std::vector<double> partial(tiledCount * static_cast<std::size_t>(tiles), 0.0);
-    std::vector<detail::NoiseIdAccumulator> runs(idCount * static_cast<std::size_t>(tiles));
+    LargeVector<double> partial(tiledCount * static_cast<std::size_t>(tiles), 0.0);
+    LargeVector<detail::NoiseIdAccumulator> runs(idCount * static_cast<std::size_t>(tiles));
     auto tileSum = [&](std::size_t i, long t) {
         const long terms = termsFor(m[i]);
         const long b0 = t * tile;
