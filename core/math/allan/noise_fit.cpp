@@ -102,23 +102,38 @@ Eigen::MatrixXd avarCorrelation(const std::vector<double>& tau, const std::array
     const double flo = 1e-3 / tauMax;
     constexpr double step = 0.01; // in ln f
     const int nf = static_cast<int>(std::ceil(std::log(fh / flo) / step)) + 1;
-    Eigen::MatrixXd pm(p, nf); // P_i(f) * sqrt(weight)
-    Eigen::MatrixXd pd(p, nf); // the same with the exact oscillation, for the diagonal
-    for (int k = 0; k < nf; ++k) {
-        const double f = flo * std::exp(step * k);
-        const double w = (k == 0 || k == nf - 1 ? 0.5 : 1.0) * step * f; // trapezoid in ln f: df = f dln f
-        const double s = none ? 1.0 : h2 * f * f + h0 + hm1 / f + hm2 / (f * f);
-        for (Eigen::Index i = 0; i < p; ++i) {
-            const double u = pi * f * tau[static_cast<std::size_t>(i)];
-            const double osc = u < 4.0 * pi ? std::pow(std::sin(u), 4) : 3.0 / 8.0;
-            const double val = s * 2.0 * osc / (u * u) * std::sqrt(w);
-            pm(i, k) = val;
-            pd(i, k) = u < 4.0 * pi ? val : val * std::sqrt(35.0 / 128.0) / (3.0 / 8.0);
+    // cov = sum_f P P^T over ~2,000 frequencies, a block of them at a time: the whole p x nf matrix would be
+    // a few MB of fresh pages for a 100-point curve, which costs more to fault in than to multiply.
+    constexpr int blockColumns = 128;
+    Eigen::MatrixXd block(p, blockColumns); // P_i(f) * sqrt(weight)
+    Eigen::MatrixXd cov = Eigen::MatrixXd::Zero(p, p);
+    Eigen::VectorXd diagonal = Eigen::VectorXd::Zero(p); // the same with the exact oscillation
+    const double averagedFourth = std::sqrt(35.0 / 128.0) / (3.0 / 8.0);
+    for (int k0 = 0; k0 < nf; k0 += blockColumns) {
+        const int width = std::min(blockColumns, nf - k0);
+        for (int col = 0; col < width; ++col) {
+            const int k = k0 + col;
+            const double f = flo * std::exp(step * k);
+            const double w =
+                (k == 0 || k == nf - 1 ? 0.5 : 1.0) * step * f; // trapezoid in ln f: df = f dln f
+            const double s = none ? 1.0 : h2 * f * f + h0 + hm1 / f + hm2 / (f * f);
+            const double scale = s * 2.0 * std::sqrt(w);
+            for (Eigen::Index i = 0; i < p; ++i) {
+                const double u = pi * f * tau[static_cast<std::size_t>(i)];
+                const bool exact = u < 4.0 * pi;
+                const double sn = exact ? std::sin(u) : 0.0;
+                const double osc = exact ? (sn * sn) * (sn * sn) : 3.0 / 8.0;
+                const double val = scale * osc / (u * u);
+                block(i, col) = val;
+                const double d = exact ? val : val * averagedFourth;
+                diagonal(i) += d * d;
+            }
         }
+        const auto used = block.leftCols(width);
+        cov.noalias() += used * used.transpose();
     }
-    Eigen::MatrixXd cov = pm * pm.transpose();
     for (Eigen::Index i = 0; i < p; ++i)
-        cov(i, i) = pd.row(i).squaredNorm();
+        cov(i, i) = diagonal(i);
     Eigen::MatrixXd rho(p, p);
     for (Eigen::Index i = 0; i < p; ++i)
         for (Eigen::Index j = 0; j < p; ++j)
