@@ -145,14 +145,15 @@ int runAllan(const QStringList& args) {
     if (auto* err = std::get_if<recording::LogError>(&result))
         return fail(command, QString::fromStdString(err->message), BadInput);
     recording::GyroLog& log = std::get<recording::GyroLog>(result);
-    const std::vector<double> rates = std::move(log.rates_dps); // ratesOnly: no Sample array at all
+    const LargeVector<double> rates = std::move(log.rates_dps); // ratesOnly: no Sample array at all
 
     const long maxM = allan::maxClusterSize(*kind, rates.size());
     const auto grid = allan::parseTauGrid(gridSpec, maxM, &gridError);
     allan::AllanOptions ao;
     ao.confidenceLevel = level;
     ao.threads = threadCount;
-    const allan::AllanCurve curve = allan::allanDeviation(rates, log.tau0_s, *grid, *kind, ao);
+    const allan::AllanCurve curve =
+        allan::allanDeviation(rates.data(), rates.size(), log.tau0_s, *grid, *kind, ao);
     if (curve.empty())
         return fail(command,
                     QStringLiteral("%1: %2 samples leave no cluster size for %3 on grid '%4'")
@@ -167,7 +168,7 @@ int runAllan(const QStringList& args) {
     const allan::AllanCurve fitCurve =
         allanType ? curve
                   : allan::allanDeviation(
-                        rates, log.tau0_s,
+                        rates.data(), rates.size(), log.tau0_s,
                         *allan::parseTauGrid(gridSpec,
                                              allan::maxClusterSize(allan::Deviation::OADEV, rates.size())),
                         allan::Deviation::OADEV, ao);

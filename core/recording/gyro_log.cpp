@@ -1,6 +1,7 @@
-// Gyro log CSV reader (ARCHITECTURE.md "Gyro log CSV"). Fast path: the file is memory-mapped, rows are split
-// into one chunk per core at line boundaries and parsed with std::from_chars straight into the Sample array;
-// no iostreams, no per-row allocation. Every problem is reported as "FILE:LINE: problem" on one line.
+// Gyro log CSV reader (ARCHITECTURE.md "Gyro log CSV"). Fast path: the rows are split into one chunk per core
+// at line boundaries, each read through a small reused buffer (positional reads) and parsed with a decimal
+// fast path / std::from_chars straight into the output array; no iostreams, no per-row allocation, no copy of
+// the whole file. Every problem is reported as "FILE:LINE: problem" on one line.
 #include "core/recording/gyro_log.h"
 
 #include <QDir>
@@ -10,8 +11,10 @@
 #include <QJsonObject>
 
 #include <algorithm>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <limits>
@@ -208,26 +211,139 @@ struct RowParser {
     }
 };
 
+// One byte range of the open file, read through a small reused buffer. Why not the whole file in one
+// buffer: on these VMs the kernel's first touch of a fresh 4 kB page costs ~11 us, more than parsing the
+// 4 kB in it, so a 72 MB copy of a 7-hour log cost more than its parse. A 512 kB buffer is touched once and
+// stays in cache. Positional reads (pread) let several threads share one descriptor.
+class RangeReader {
+public:
+    static constexpr std::size_t bufferBytes = std::size_t(1) << 19;
+
+    RangeReader(QFile& file, std::uint64_t from, std::uint64_t to, LargeVector<char>& buffer)
+        : file_(file), from_(from), to_(to), buf_(buffer) {
+        if (buf_.size() < bufferBytes)
+            buf_.resize(bufferBytes);
+    }
+
+    // g(const char* data, std::size_t n) -> bool (false: stop) on consecutive pieces of the range. False on
+    // a read error.
+    template <class G> bool blocks(G&& g) {
+        for (std::uint64_t off = from_; off < to_;) {
+            const long long got = readAt(buf_.data(), std::min<std::uint64_t>(buf_.size(), to_ - off), off);
+            if (got <= 0)
+                return false;
+            if (!g(static_cast<const char*>(buf_.data()), static_cast<std::size_t>(got)))
+                return true;
+            off += static_cast<std::uint64_t>(got);
+        }
+        return true;
+    }
+
+    // f(std::string_view line, std::uint64_t lineStart) -> bool (false: stop) for each line of the range,
+    // without its '\n' (a '\r' stays); the range's last line may lack the '\n'. False on a read error.
+    template <class F> bool lines(F&& f) {
+        std::size_t len = 0;        // bytes held in buf_
+        std::uint64_t base = from_; // file offset of buf_[0]
+        while (true) {
+            const std::uint64_t next = base + len;
+            if (next < to_) {
+                if (len == buf_.size()) // one line longer than the buffer: hold all of it
+                    buf_.resize(buf_.size() * 2);
+                const long long got =
+                    readAt(buf_.data() + len, std::min<std::uint64_t>(buf_.size() - len, to_ - next), next);
+                if (got <= 0)
+                    return false;
+                len += static_cast<std::size_t>(got);
+            }
+            const bool last = base + len >= to_;
+            const char* const b = buf_.data();
+            const char* p = b;
+            const char* const e = b + len;
+            while (const char* nl =
+                       static_cast<const char*>(std::memchr(p, '\n', static_cast<std::size_t>(e - p)))) {
+                if (!f(std::string_view(p, static_cast<std::size_t>(nl - p)),
+                       base + static_cast<std::uint64_t>(p - b)))
+                    return true;
+                p = nl + 1;
+            }
+            if (last) {
+                if (p < e)
+                    f(std::string_view(p, static_cast<std::size_t>(e - p)),
+                      base + static_cast<std::uint64_t>(p - b));
+                return true;
+            }
+            const std::size_t used = static_cast<std::size_t>(p - b);
+            std::memmove(buf_.data(), p, len - used);
+            len -= used;
+            base += used;
+        }
+    }
+
+private:
+    long long readAt(char* into, std::size_t n, std::uint64_t offset) {
+#if defined(__unix__)
+        const int fd = file_.handle();
+        if (fd >= 0) {
+            ssize_t got;
+            do
+                got = ::pread(fd, into, n, static_cast<off_t>(offset));
+            while (got < 0 && errno == EINTR);
+            return got;
+        }
+#endif
+        // No shareable descriptor: one QFile per reader (each thread has its own reader).
+        if (!own_) {
+            own_ = std::make_unique<QFile>(file_.fileName());
+            if (!own_->open(QIODevice::ReadOnly))
+                return -1;
+        }
+        if (!own_->seek(static_cast<qint64>(offset)))
+            return -1;
+        return own_->read(into, static_cast<qint64>(n));
+    }
+
+    QFile& file_;
+    std::uint64_t from_, to_;
+    LargeVector<char>& buf_;
+    std::unique_ptr<QFile> own_;
+};
+
 struct Chunk {
-    const char* begin = nullptr;
-    const char* end = nullptr;
-    long firstLine = 0;       // 1-based line number of the chunk's first line
-    std::size_t firstRow = 0; // where its rows go in the output
-    std::size_t rows = 0;     // rows actually parsed
-    long errorLine = 0;       // 0: none
+    std::uint64_t begin = 0, end = 0; // byte range [begin, end), whole lines
+    long firstLine = 0;               // 1-based line number of the chunk's first line
+    std::size_t lines = 0;            // lines in it (a last line without '\n' counts)
+    std::size_t firstRow = 0;         // where its rows go in the output
+    std::size_t rows = 0;             // rows actually parsed
+    long errorLine = 0;               // 0: none
     std::string error;
+    bool readFailed = false;
+};
+
+// ratesOnly with t_s: what the time checks need from a chunk, so that the time column itself is not kept
+// (another 20 MB of fresh pages for 7 hours). The intervals sampled for the median are the ones the full
+// check takes (i = 1, 1 + stride, ...), so both give the same verdict.
+struct TimeStats {
+    double first = 0.0, last = 0.0;
+    double minDt = std::numeric_limits<double>::infinity();
+    double maxDt = -std::numeric_limits<double>::infinity();
+    std::vector<double> sampled;
+    bool firstSampled = false; // the chunk's first row is a sampled i: its interval spans two chunks
 };
 
 // Large buffers: ask for transparent huge pages so that first touch costs ~70 faults instead of ~35,000 for
 // the 140 MB Sample array of a 7-hour log (a third of the parse time otherwise). A hint only; harmless where
 // absent.
+// The whole 4 kB pages of the buffer are advised, not just its aligned 2 MB stretches: the kernel maps a
+// large allocation 2 MB-aligned and malloc's header sits in its first page, so the first 2 MB get a huge page
+// too.
 void adviseHugePages(void* p, std::size_t bytes) {
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
-    constexpr std::uintptr_t huge = 2u << 20;
-    const std::uintptr_t b = (reinterpret_cast<std::uintptr_t>(p) + huge - 1) & ~(huge - 1);
-    const std::uintptr_t e = (reinterpret_cast<std::uintptr_t>(p) + bytes) & ~(huge - 1);
-    if (e > b)
-        madvise(reinterpret_cast<void*>(b), e - b, MADV_HUGEPAGE);
+    constexpr std::uintptr_t page = 4096;
+    if (bytes < (std::size_t(2) << 20))
+        return;
+    const std::uintptr_t b = reinterpret_cast<std::uintptr_t>(p) & ~(page - 1);
+    const std::uintptr_t e = (reinterpret_cast<std::uintptr_t>(p) + bytes + page - 1) & ~(page - 1);
+    madvise(reinterpret_cast<void*>(b), e - b, MADV_HUGEPAGE);
 #else
     (void)p;
     (void)bytes;
@@ -263,65 +379,32 @@ void prefault(void* p, std::size_t bytes, unsigned threads) {
 #endif
 }
 
-// Reads `bytes` bytes of the open file into buf: positional reads in two halves on two threads where
-// available (the kernel's copy out of the page cache is the cost), else plain QFile reads.
-bool readWhole(QFile& file, char* buf, std::size_t bytes) {
-#if defined(__unix__)
-    const int fd = file.handle();
-    if (fd >= 0) {
-        auto readRange = [fd, buf](std::size_t from, std::size_t to) {
-            while (from < to) {
-                const ssize_t got = ::pread(fd, buf + from, to - from, static_cast<off_t>(from));
-                if (got <= 0)
-                    return false;
-                from += static_cast<std::size_t>(got);
-            }
-            return true;
-        };
-        if (bytes < (std::size_t(8) << 20))
-            return readRange(0, bytes);
-        bool second = false;
-        std::thread t([&] { second = readRange(bytes / 2, bytes); });
-        const bool first = readRange(0, bytes / 2);
-        t.join();
-        return first && second;
-    }
-#endif
-    std::size_t done = 0;
-    while (done < bytes) {
-        const qint64 got = file.read(buf + done, static_cast<qint64>(bytes - done));
-        if (got <= 0)
-            return false;
-        done += static_cast<std::size_t>(got);
-    }
-    return true;
-}
-
-// Newlines (plus a last line without one). A plain byte count vectorizes; memchr per line pays a call per
-// row.
-std::size_t countLines(const char* b, const char* e) {
+// Newlines of the chunk, plus a last line without one. A plain byte count vectorizes; memchr per line pays
+// a call per row.
+bool countLines(Chunk& ch, QFile& file, LargeVector<char>& buffer) {
     std::size_t n = 0;
-    const std::size_t len = static_cast<std::size_t>(e - b);
-    for (std::size_t i = 0; i < len; ++i)
-        n += b[i] == '\n';
-    if (len > 0 && e[-1] != '\n')
-        ++n;
-    return n;
+    char lastByte = '\n';
+    const bool ok = RangeReader(file, ch.begin, ch.end, buffer).blocks([&](const char* b, std::size_t len) {
+        std::size_t k = 0;
+        for (std::size_t i = 0; i < len; ++i)
+            k += b[i] == '\n';
+        n += k;
+        lastByte = b[len - 1];
+        return true;
+    });
+    ch.lines = n + (lastByte != '\n' ? 1 : 0);
+    return ok;
 }
 
-// Where parsed rows go: the Sample array, or (ratesOnly) just the rate and time columns.
+// Where parsed rows go: the Sample array, or (ratesOnly) just the rate column.
 struct Sink {
     Sample* samples = nullptr;
     double* rate = nullptr;
-    double* time = nullptr; // may be null in ratesOnly mode without a t_s column
     void put(std::size_t i, const Sample& s) const {
-        if (samples) {
+        if (samples)
             samples[i] = s;
-        } else {
+        else
             rate[i] = s.rate_dps;
-            if (time)
-                time[i] = s.t_s;
-        }
     }
     void move(std::size_t to, std::size_t from, std::size_t count) const {
         if (samples)
@@ -329,48 +412,105 @@ struct Sink {
                          count * sizeof(Sample));
         if (rate)
             std::memmove(rate + to, rate + from, count * sizeof(double));
-        if (time)
-            std::memmove(time + to, time + from, count * sizeof(double));
     }
 };
 
-void parseChunk(Chunk& ch, const RowParser& parser, const Sink& out,
-                const std::function<void(double)>* progress) {
-    const char* p = ch.begin;
+bool isDataLine(std::string_view text) {
+    const std::string_view t = trim(text);
+    return !t.empty() && t.front() != '#';
+}
+
+void parseChunk(Chunk& ch, QFile& file, LargeVector<char>& buffer, const RowParser& parser, const Sink& out,
+                TimeStats* times, std::size_t stride, const std::function<void(double)>* progress) {
     long line = ch.firstLine;
     std::size_t row = 0;
     std::size_t sinceProgress = 0;
-    while (p < ch.end) {
-        const char* nl = static_cast<const char*>(std::memchr(p, '\n', static_cast<std::size_t>(ch.end - p)));
-        const char* lineEnd = nl ? nl : ch.end;
-        std::string_view text(p, static_cast<std::size_t>(lineEnd - p));
-        if (!text.empty() && text.back() == '\r')
-            text.remove_suffix(1);
-        const std::string_view t = trim(text);
-        if (!t.empty() && t.front() != '#') {
-            Sample s;
-            std::string problem = parser.parse(text, s);
-            if (!problem.empty()) {
-                ch.errorLine = line;
-                ch.error = std::move(problem);
-                ch.rows = row;
-                return;
+    double previous = 0.0;
+    const double span = static_cast<double>(std::max<std::uint64_t>(1, ch.end - ch.begin));
+    const bool ok =
+        RangeReader(file, ch.begin, ch.end, buffer).lines([&](std::string_view text, std::uint64_t at) {
+            if (!text.empty() && text.back() == '\r')
+                text.remove_suffix(1);
+            if (isDataLine(text)) {
+                Sample s;
+                std::string problem = parser.parse(text, s);
+                if (!problem.empty()) {
+                    ch.errorLine = line;
+                    ch.error = std::move(problem);
+                    return false;
+                }
+                const std::size_t g = ch.firstRow + row;
+                s.seq = static_cast<std::uint64_t>(g); // provisional; renumbered after compaction
+                out.put(g, s);
+                if (times) {
+                    const bool sampled = g >= 1 && (g - 1) % stride == 0;
+                    if (row == 0) {
+                        times->first = s.t_s;
+                        times->firstSampled = sampled;
+                    } else {
+                        const double dt = s.t_s - previous;
+                        times->minDt = std::min(times->minDt, dt);
+                        times->maxDt = std::max(times->maxDt, dt);
+                        if (sampled)
+                            times->sampled.push_back(dt);
+                    }
+                    previous = times->last = s.t_s;
+                }
+                ++row;
             }
-            s.seq = static_cast<std::uint64_t>(ch.firstRow + row); // provisional; renumbered after compaction
-            out.put(ch.firstRow + row, s);
-            ++row;
-        }
-        ++line;
-        p = nl ? nl + 1 : ch.end;
-        if (progress && ++sinceProgress == 65536) {
-            sinceProgress = 0;
-            // Chunk 0 reports for all: the chunks are equal in size and parsed at the same pace.
-            (*progress)(static_cast<double>(p - ch.begin) / static_cast<double>(ch.end - ch.begin));
-        }
-    }
+            ++line;
+            if (progress && ++sinceProgress == 65536) {
+                sinceProgress = 0;
+                // Chunk 0 reports for all: the chunks are equal in size and parsed at the same pace.
+                (*progress)(static_cast<double>(at - ch.begin) / span);
+            }
+            return true;
+        });
     ch.rows = row;
+    ch.readFailed = !ok;
 }
 
+// Byte offset just past the first '\n' at or after `from` (or `end`).
+std::optional<std::uint64_t> nextLineStart(QFile& file, std::uint64_t from, std::uint64_t end,
+                                           LargeVector<char>& buffer) {
+    std::uint64_t at = end, off = from;
+    const bool ok = RangeReader(file, from, end, buffer).blocks([&](const char* b, std::size_t n) {
+        if (const void* nl = std::memchr(b, '\n', n)) {
+            at = off + static_cast<std::uint64_t>(static_cast<const char*>(nl) - b) + 1;
+            return false;
+        }
+        off += n;
+        return true;
+    });
+    if (!ok)
+        return std::nullopt;
+    return at;
+}
+
+// Byte offset just past the last '\n' of [0, size) (0 when there is none), reading back from the end.
+std::optional<std::uint64_t> endOfLastLine(QFile& file, std::uint64_t size, LargeVector<char>& buffer) {
+    constexpr std::uint64_t step = 1 << 16;
+    for (std::uint64_t hi = size; hi > 0;) {
+        const std::uint64_t lo = hi > step ? hi - step : 0;
+        std::optional<std::uint64_t> found;
+        std::uint64_t off = lo;
+        const bool ok = RangeReader(file, lo, hi, buffer).blocks([&](const char* b, std::size_t n) {
+            for (std::size_t i = n; i-- > 0;)
+                if (b[i] == '\n') {
+                    found = off + i + 1;
+                    break;
+                }
+            off += n;
+            return true;
+        });
+        if (!ok)
+            return std::nullopt;
+        if (found)
+            return found;
+        hi = lo;
+    }
+    return std::uint64_t(0);
+}
 // session.json scalars (and those one object deep, as "object.key" and, when free, plain "key") into
 // metadata.
 void addSessionMetadata(const QString& jsonPath, std::map<std::string, std::string>& meta) {
@@ -425,69 +565,59 @@ std::variant<GyroLog, LogError> readGyroLog(const std::string& pathIn, const Rea
     QFile file(QString::fromStdString(path));
     if (!file.open(QIODevice::ReadOnly))
         return makeError(path, 0, "cannot open: " + file.errorString().toStdString());
-    const qint64 size = file.size();
-    // Read the whole file into one buffer on huge pages (two threads, positional reads). Scanning a private
-    // buffer is ~5x faster here than scanning a mapping of the page cache (4 kB pages: a TLB miss every 4
-    // kB).
-    std::unique_ptr<char, void (*)(void*)> buffer(nullptr, std::free);
-    const char* data = nullptr;
-    if (size > 0) {
-        constexpr std::size_t huge = std::size_t(2) << 20;
-        const std::size_t want = static_cast<std::size_t>(size);
-        buffer.reset(static_cast<char*>(std::aligned_alloc(huge, (want + huge - 1) / huge * huge)));
-        if (!buffer)
-            return makeError(path, 0, "file too large to read into memory");
-        adviseHugePages(buffer.get(), want);
-        if (!readWhole(file, buffer.get(), want))
-            return makeError(path, 0, "cannot read: " + file.errorString().toStdString());
-        data = buffer.get();
-    }
-    const std::size_t n = static_cast<std::size_t>(std::max<qint64>(0, size));
-    const char* end = data + n;
+    auto cannotRead = [&] {
+        return makeError(path, 0,
+                         "cannot read: " + (file.error() != QFileDevice::NoError
+                                                ? file.errorString().toStdString()
+                                                : std::string("the file shrank or "
+                                                              "failed while read")));
+    };
+    const std::uint64_t size = static_cast<std::uint64_t>(std::max<qint64>(0, file.size()));
+    LargeVector<char> buffer; // the calling thread's read buffer, reused by every pass below
+    std::uint64_t end = size;
     // The recorder ends every row with a newline, so in a session an unterminated last line is a row torn by
     // a crash (kill -9 mid-write): drop it rather than read its cut digits as a sample. A hand-made CSV may
     // lack the final newline, so plain files keep their last line.
-    if (info.isDir())
-        while (end > data && end[-1] != '\n')
-            --end;
+    if (info.isDir()) {
+        const auto e = endOfLastLine(file, size, buffer);
+        if (!e)
+            return cannotRead();
+        end = *e;
+    }
 
     // --- metadata and header ---
-    const char* p = data;
     long line = 1;
     Layout layout;
-    std::string_view headerText;
+    std::string headerText;
     long headerLine = 0;
-    while (p && p < end) {
-        const char* nl = static_cast<const char*>(std::memchr(p, '\n', static_cast<std::size_t>(end - p)));
-        const char* le = nl ? nl : end;
-        const std::string_view t = trim(std::string_view(p, static_cast<std::size_t>(le - p)));
-        if (!t.empty() && t.front() == '#') {
-            std::string_view body = trim(t.substr(1));
-            const std::size_t colon = body.find(':');
-            if (colon != std::string_view::npos) {
-                const std::string_view key = trim(body.substr(0, colon));
-                if (!key.empty() && key.find(' ') == std::string_view::npos)
-                    log.metadata[std::string(key)] = std::string(trim(body.substr(colon + 1)));
+    std::uint64_t headerStart = 0, dataStart = end;
+    if (!RangeReader(file, 0, end, buffer).lines([&](std::string_view text, std::uint64_t at) {
+            const std::string_view t = trim(text);
+            if (!t.empty() && t.front() == '#') {
+                std::string_view body = trim(t.substr(1));
+                const std::size_t colon = body.find(':');
+                if (colon != std::string_view::npos) {
+                    const std::string_view key = trim(body.substr(0, colon));
+                    if (!key.empty() && key.find(' ') == std::string_view::npos)
+                        log.metadata[std::string(key)] = std::string(trim(body.substr(colon + 1)));
+                }
+            } else if (!t.empty()) {
+                headerText = std::string(t);
+                headerLine = line;
+                headerStart = at;
+                dataStart = std::min(end, at + text.size() + 1);
+                return false;
             }
-        } else if (!t.empty()) {
-            headerText = t;
-            headerLine = line;
-            break;
-        }
-        ++line;
-        p = nl ? nl + 1 : end;
-    }
+            ++line;
+            return true;
+        }))
+        return cannotRead();
     if (headerLine == 0)
-        return makeError(path, std::max(1L, line - (p == end && line > 1 ? 1 : 0)),
-                         n == 0 ? "empty file (no header, no samples)" : "no header row and no samples");
+        return makeError(path, std::max(1L, line - 1),
+                         size == 0 ? "empty file (no header, no samples)" : "no header row and no samples");
 
     // Header or a lone unnamed column of numbers?
     const std::size_t headerFields = RowParser::countFields(headerText);
-    const char* dataStart = nullptr;
-    {
-        const char* nl = static_cast<const char*>(std::memchr(p, '\n', static_cast<std::size_t>(end - p)));
-        dataStart = nl ? nl + 1 : end;
-    }
     double probe = 0.0;
     const auto probeRes = std::from_chars(headerText.data(), headerText.data() + headerText.size(), probe);
     const bool numericFirst =
@@ -500,12 +630,12 @@ std::variant<GyroLog, LogError> readGyroLog(const std::string& pathIn, const Rea
         layout.cols = {Col::Rate};
         layout.names = {"rate"};
         layout.hasHeader = false;
-        dataStart = p;
+        dataStart = headerStart;
         line = headerLine;
     } else if (loneColumn) {
         // One named column: it is the rate, whatever its name (a static recording).
         layout.cols = {Col::Rate};
-        layout.names = {std::string(headerText)};
+        layout.names = {headerText};
         line = headerLine + 1;
     } else {
         if (numericFirst || std::isdigit(static_cast<unsigned char>(headerText.front())))
@@ -515,10 +645,11 @@ std::variant<GyroLog, LogError> readGyroLog(const std::string& pathIn, const Rea
                 "numbers");
         std::size_t pos = 0;
         bool haveRateColumn = false;
+        const std::string_view header(headerText);
         while (true) {
-            const std::size_t comma = headerText.find(',', pos);
-            const std::string_view name = trim(headerText.substr(
-                pos, comma == std::string_view::npos ? headerText.size() - pos : comma - pos));
+            const std::size_t comma = header.find(',', pos);
+            const std::string_view name =
+                trim(header.substr(pos, comma == std::string_view::npos ? header.size() - pos : comma - pos));
             const std::string sname(name);
             if (std::find(layout.names.begin(), layout.names.end(), sname) != layout.names.end())
                 return makeError(path, headerLine, "column '" + sname + "' appears twice");
@@ -558,58 +689,56 @@ std::variant<GyroLog, LogError> readGyroLog(const std::string& pathIn, const Rea
         line = headerLine + 1;
     }
 
-    // --- rows, in parallel chunks ---
-    const std::size_t dataBytes = static_cast<std::size_t>(end - dataStart);
+    // --- rows, in parallel chunks: count lines (where each chunk's rows go), then parse ---
+    const std::uint64_t dataBytes = end - dataStart;
     unsigned threads = std::max(1u, std::min(8u, std::thread::hardware_concurrency()));
     if (dataBytes < (1u << 20))
         threads = 1;
     std::vector<Chunk> chunks(threads);
     {
-        const char* b = dataStart;
+        std::uint64_t b = dataStart;
         for (unsigned i = 0; i < threads; ++i) {
-            const char* e = i + 1 == threads ? end : dataStart + dataBytes * (i + 1) / threads;
-            if (e < b)
-                e = b;
+            std::uint64_t e = i + 1 == threads ? end : dataStart + dataBytes * (i + 1) / threads;
+            e = std::max(e, b);
             if (i + 1 < threads && e < end) {
-                const char* nl =
-                    static_cast<const char*>(std::memchr(e, '\n', static_cast<std::size_t>(end - e)));
-                e = nl ? nl + 1 : end;
+                const auto next = nextLineStart(file, e, end, buffer);
+                if (!next)
+                    return cannotRead();
+                e = *next;
             }
             chunks[i].begin = b;
             chunks[i].end = e;
             b = e;
         }
     }
-    // Line counts per chunk (memchr: a few ms for 2.5 M rows) give line numbers and where each chunk's rows
-    // go.
-    std::vector<std::size_t> lines(threads);
-    {
+    // Each thread keeps its read buffer for both passes (the count's pages are the parse's, already warm).
+    std::vector<LargeVector<char>> buffers(threads);
+    buffers[0] = std::move(buffer);
+    auto onAllChunks = [&](auto&& work) {
         std::vector<std::thread> pool;
         for (unsigned i = 1; i < threads; ++i)
-            pool.emplace_back([&, i] { lines[i] = countLines(chunks[i].begin, chunks[i].end); });
-        lines[0] = countLines(chunks[0].begin, chunks[0].end);
+            pool.emplace_back([&, i] { work(i); });
+        work(0u);
         for (auto& t : pool)
             t.join();
-    }
+    };
+    std::vector<char> failed(threads, 0);
+    onAllChunks([&](unsigned i) { failed[i] = !countLines(chunks[i], file, buffers[i]); });
+    if (std::find(failed.begin(), failed.end(), 1) != failed.end())
+        return cannotRead();
     std::size_t totalLines = 0;
     for (unsigned i = 0; i < threads; ++i) {
         chunks[i].firstLine = line + static_cast<long>(totalLines);
         chunks[i].firstRow = totalLines;
-        totalLines += lines[i];
+        totalLines += chunks[i].lines;
     }
-    std::vector<double> times; // ratesOnly with t_s: the time column, for the checks below
     Sink sink;
+    const bool timesAside = options.ratesOnly && log.hasTime;
+    std::vector<TimeStats> timeStats(timesAside ? threads : 0);
+    const std::size_t stride = std::max<std::size_t>(1, (std::max<std::size_t>(totalLines, 1) - 1) / 4097);
     if (options.ratesOnly) {
-        log.rates_dps.reserve(totalLines);
-        adviseHugePages(log.rates_dps.data(), totalLines * sizeof(double));
-        log.rates_dps.resize(totalLines);
+        log.rates_dps.resize(totalLines); // huge pages, not zeroed: the parse writes every row
         sink.rate = log.rates_dps.data();
-        if (log.hasTime) {
-            times.reserve(totalLines);
-            adviseHugePages(times.data(), totalLines * sizeof(double));
-            times.resize(totalLines);
-            sink.time = times.data();
-        }
     } else {
         log.samples.reserve(totalLines);
         adviseHugePages(log.samples.data(), totalLines * sizeof(Sample));
@@ -618,18 +747,17 @@ std::variant<GyroLog, LogError> readGyroLog(const std::string& pathIn, const Rea
         sink.samples = log.samples.data();
     }
     const RowParser parser{layout};
-    {
-        const std::function<void(double)>* prog = options.progress ? &options.progress : nullptr;
-        std::vector<std::thread> pool;
-        for (unsigned i = 1; i < threads; ++i)
-            pool.emplace_back([&, i] { parseChunk(chunks[i], parser, sink, nullptr); });
-        parseChunk(chunks[0], parser, sink, prog);
-        for (auto& t : pool)
-            t.join();
-    }
-    for (const auto& ch : chunks)
+    const std::function<void(double)>* prog = options.progress ? &options.progress : nullptr;
+    onAllChunks([&](unsigned i) {
+        parseChunk(chunks[i], file, buffers[i], parser, sink, timesAside ? &timeStats[i] : nullptr, stride,
+                   i == 0 ? prog : nullptr);
+    });
+    for (const auto& ch : chunks) {
         if (ch.errorLine > 0)
             return makeError(path, ch.errorLine, ch.error);
+        if (ch.readFailed)
+            return cannotRead();
+    }
     // Compact away comment and blank lines inside the data (rare: usually nothing moves).
     std::size_t rows = 0;
     for (const auto& ch : chunks) {
@@ -637,12 +765,10 @@ std::variant<GyroLog, LogError> readGyroLog(const std::string& pathIn, const Rea
             sink.move(rows, ch.firstRow, ch.rows);
         rows += ch.rows;
     }
-    if (options.ratesOnly) {
+    if (options.ratesOnly)
         log.rates_dps.resize(rows);
-        times.resize(std::min(times.size(), rows));
-    } else {
+    else
         log.samples.resize(rows);
-    }
     if (options.progress)
         options.progress(1.0);
 
@@ -661,25 +787,21 @@ std::variant<GyroLog, LogError> readGyroLog(const std::string& pathIn, const Rea
         for (std::size_t i = 0; i < chunks.size(); ++i) {
             if (r < before + chunks[i].rows) {
                 const std::size_t k = r - before;
-                if (chunks[i].rows == lines[i])
+                if (chunks[i].rows == chunks[i].lines)
                     return chunks[i].firstLine + static_cast<long>(k);
                 // Slow path: count data rows line by line.
-                const char* q = chunks[i].begin;
-                long ln = chunks[i].firstLine;
+                long ln = chunks[i].firstLine, found = lastLine;
                 std::size_t seen = 0;
-                while (q < chunks[i].end) {
-                    const char* nl = static_cast<const char*>(
-                        std::memchr(q, '\n', static_cast<std::size_t>(chunks[i].end - q)));
-                    const char* le = nl ? nl : chunks[i].end;
-                    const std::string_view t = trim(std::string_view(q, static_cast<std::size_t>(le - q)));
-                    if (!t.empty() && t.front() != '#') {
-                        if (seen == k)
-                            return ln;
-                        ++seen;
-                    }
-                    ++ln;
-                    q = nl ? nl + 1 : chunks[i].end;
-                }
+                RangeReader(file, chunks[i].begin, chunks[i].end, buffers[0])
+                    .lines([&](std::string_view text, std::uint64_t) {
+                        if (isDataLine(text) && seen++ == k) {
+                            found = ln;
+                            return false;
+                        }
+                        ++ln;
+                        return true;
+                    });
+                return found;
             }
             before += chunks[i].rows;
         }
@@ -689,15 +811,71 @@ std::variant<GyroLog, LogError> readGyroLog(const std::string& pathIn, const Rea
     if (rows != totalLines && !options.ratesOnly) // rows moved by the compaction: renumber
         for (std::size_t i = 0; i < rows; ++i)
             log.samples[i].seq = i;
+    if (timesAside) {
+        // The same verdict as the full check below, from per-chunk extremes: |fl(dt - ref)| is monotone in dt
+        // on either side of ref, so it holds for every interval when it holds for the smallest and the
+        // largest. The sampled intervals match the full check's only when no line was dropped; otherwise, and
+        // to name the offending row when there is one, the full read decides.
+        bool verdictOk = rows == totalLines;
+        double first = 0.0, last = 0.0, minDt = std::numeric_limits<double>::infinity(),
+               maxDt = -std::numeric_limits<double>::infinity();
+        std::vector<double> dts;
+        bool any = false;
+        for (std::size_t i = 0; i < chunks.size() && verdictOk; ++i) {
+            const TimeStats& s = timeStats[i];
+            if (chunks[i].rows == 0)
+                continue;
+            if (any) {
+                const double dt = s.first - last;
+                minDt = std::min(minDt, dt);
+                maxDt = std::max(maxDt, dt);
+                if (s.firstSampled)
+                    dts.push_back(dt);
+            } else {
+                first = s.first;
+                any = true;
+            }
+            minDt = std::min(minDt, s.minDt);
+            maxDt = std::max(maxDt, s.maxDt);
+            dts.insert(dts.end(), s.sampled.begin(), s.sampled.end());
+            last = s.last;
+        }
+        if (verdictOk && !dts.empty()) {
+            std::nth_element(dts.begin(), dts.begin() + static_cast<std::ptrdiff_t>(dts.size() / 2),
+                             dts.end());
+            const double ref = dts[dts.size() / 2];
+            const double tolerance =
+                options.allowNonUniform ? std::numeric_limits<double>::infinity() : 0.25 * ref;
+            const double tau0 = (last - first) / static_cast<double>(rows - 1);
+            verdictOk = minDt > 0.0 && std::fabs(minDt - ref) <= tolerance &&
+                        std::fabs(maxDt - ref) <= tolerance &&
+                        !(options.rateHz > 0.0 && std::fabs(tau0 * options.rateHz - 1.0) > 0.01);
+            if (verdictOk) {
+                log.tau0_s = tau0;
+                return log;
+            }
+        }
+        ReadOptions full = options;
+        full.ratesOnly = false;
+        full.progress = nullptr;
+        auto again = readGyroLog(pathIn, full);
+        if (auto* e = std::get_if<LogError>(&again))
+            return *e;
+        GyroLog& g = std::get<GyroLog>(again);
+        const std::vector<double> r = rates(g);
+        g.rates_dps.assign(r.begin(), r.end());
+        g.samples = {};
+        return std::move(g);
+    }
     if (log.hasTime) {
-        auto t = [&](std::size_t i) { return options.ratesOnly ? times[i] : log.samples[i].t_s; };
+        auto t = [&](std::size_t i) { return log.samples[i].t_s; };
         const double tau0 = (t(rows - 1) - t(0)) / static_cast<double>(rows - 1);
         // A dropped sample (2 tau0) or a stall must not pass; timestamp jitter of a few per cent may. The
         // reference is the median of (up to) 4097 intervals spread over the record: one gap cannot move it.
         // One pass checks both rules and reports the first offending row.
         std::vector<double> dts;
-        const std::size_t stride = std::max<std::size_t>(1, (rows - 1) / 4097);
-        for (std::size_t i = 1; i < rows; i += stride)
+        const std::size_t everyOther = std::max<std::size_t>(1, (rows - 1) / 4097);
+        for (std::size_t i = 1; i < rows; i += everyOther)
             dts.push_back(t(i) - t(i - 1));
         std::nth_element(dts.begin(), dts.begin() + static_cast<std::ptrdiff_t>(dts.size() / 2), dts.end());
         const double ref = dts[dts.size() / 2];
@@ -736,7 +914,6 @@ std::variant<GyroLog, LogError> readGyroLog(const std::string& pathIn, const Rea
     }
     return log;
 }
-
 double metadataNumber(const GyroLog& log, const std::string& key) {
     const auto it = log.metadata.find(key);
     if (it == log.metadata.end())
@@ -751,7 +928,7 @@ double metadataNumber(const GyroLog& log, const std::string& key) {
 
 std::vector<double> rates(const GyroLog& log) {
     if (log.samples.empty())
-        return log.rates_dps;
+        return std::vector<double>(log.rates_dps.begin(), log.rates_dps.end());
     std::vector<double> r;
     r.reserve(log.samples.size());
     adviseHugePages(r.data(), log.samples.size() * sizeof(double));

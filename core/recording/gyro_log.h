@@ -1,7 +1,9 @@
 #pragma once
-// The gyro log CSV of ARCHITECTURE.md, read fast (std::from_chars over a mapped file, no iostreams) and written
-// by the recorder. `#` lines are metadata (`# latitude_deg: 29.5`), then a header row, then rows with columns
-// t_s, rate_dps [, table_deg, temp_c, phase, position]. A single unnamed column is a static recording.
+// The gyro log CSV of ARCHITECTURE.md, read fast (std::from_chars over small buffers, no iostreams) and
+// written by the recorder. `#` lines are metadata (`# latitude_deg: 29.5`), then a header row, then rows with
+// columns t_s, rate_dps [, table_deg, temp_c, phase, position]. A single unnamed column is a static
+// recording.
+#include "core/math/huge_page_allocator.h"
 #include "core/math/sample.h"
 
 #include <functional>
@@ -13,27 +15,28 @@
 namespace northseek::recording {
 
 struct GyroLog {
-    std::string path;                               // the file actually read (samples.csv inside a session)
-    std::map<std::string, std::string> metadata;    // from `# key: value` lines (and session.json, for a session)
-    std::vector<Sample> samples;                    // seq = row index
+    std::string path; // the file actually read (samples.csv inside a session)
+    std::map<std::string, std::string>
+        metadata;                // from `# key: value` lines (and session.json, for a session)
+    std::vector<Sample> samples; // seq = row index
     bool hasTime = false, hasTable = false, hasTemp = false, hasPhase = false, hasPosition = false;
-    double tau0_s = 0.0;                            // sample interval: from t_s, or 1 / rate_hz
-    std::vector<double> rates_dps;                  // with ReadOptions::ratesOnly: the rate column (samples empty)
+    double tau0_s = 0.0;           // sample interval: from t_s, or 1 / rate_hz
+    LargeVector<double> rates_dps; // with ReadOptions::ratesOnly: the rate column (samples empty)
 };
 
 struct ReadOptions {
-    double rateHz = 0.0;                   // required when the file has no t_s column
-    std::string rateColumn = "rate_dps";   // which column holds the rate (a lone unnamed column is always it)
-    bool allowNonUniform = false;          // otherwise non-uniform t_s is an error
+    double rateHz = 0.0;                 // required when the file has no t_s column
+    std::string rateColumn = "rate_dps"; // which column holds the rate (a lone unnamed column is always it)
+    bool allowNonUniform = false;        // otherwise non-uniform t_s is an error
     std::function<void(double fraction)> progress; // called now and then on long reads (0..1)
-    bool ratesOnly = false;                // keep only the rates (GyroLog::rates_dps): a sixth of the memory, for
-                                           // callers that need nothing else (the Allan command); checks are the same
+    bool ratesOnly = false; // keep only the rates (GyroLog::rates_dps): a sixth of the memory, for
+                            // callers that need nothing else (the Allan command); checks are the same
 };
 
 struct LogError {
-    std::string message;                   // "FILE:LINE: problem", one line, for the user
-    std::string file;                      // its parts, for callers that lay the message out themselves
-    long line = 0;                         // 1-based; 0 when the problem is not on one line (missing file)
+    std::string message; // "FILE:LINE: problem", one line, for the user
+    std::string file;    // its parts, for callers that lay the message out themselves
+    long line = 0;       // 1-based; 0 when the problem is not on one line (missing file)
     std::string problem;
 };
 

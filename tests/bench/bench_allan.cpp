@@ -167,9 +167,10 @@ void BM_ParseCurveFit2520kRows(benchmark::State& state) {
         const auto& log = std::get<northseek::recording::GyroLog>(r);
         const auto& y = log.rates_dps;
         const auto c = northseek::allan::allanDeviation(
-            y, log.tau0_s,
+            y.data(), y.size(), log.tau0_s,
             northseek::allan::logGrid(
-                northseek::allan::maxClusterSize(northseek::allan::Deviation::OADEV, y.size()), 100));
+                northseek::allan::maxClusterSize(northseek::allan::Deviation::OADEV, y.size()), 100),
+            northseek::allan::Deviation::OADEV, northseek::allan::AllanOptions{});
         auto f = northseek::allan::fitNoiseModel(c);
         benchmark::DoNotOptimize(f.c.data());
     }

@@ -7,8 +7,10 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 using namespace northseek;
 using namespace northseek::recording;
@@ -238,7 +240,7 @@ private slots:
         const GyroLog a = ok(readGyroLog(p, o));
         const GyroLog b = ok(readGyroLog(p));
         QVERIFY(a.samples.empty());
-        QCOMPARE(a.rates_dps, rates(b));
+        QCOMPARE(std::vector<double>(a.rates_dps.begin(), a.rates_dps.end()), rates(b));
         QCOMPARE(rates(a), rates(b));
         QCOMPARE(a.tau0_s, b.tau0_s);
         QByteArray back = csv;
@@ -247,7 +249,82 @@ private slots:
         expectError(readGyroLog(q, o), q, 100003, "time does not increase");
         const auto r = write("rolone.csv", "1\n2\n3\n");
         o.rateHz = 10.0;
-        QCOMPARE(ok(readGyroLog(r, o)).rates_dps, (std::vector<double>{1, 2, 3}));
+        QCOMPARE(rates(ok(readGyroLog(r, o))), (std::vector<double>{1, 2, 3}));
+    }
+
+    // ratesOnly keeps no time column: its uniformity check works from per-chunk extremes and the intervals
+    // where chunks meet. A sample dropped anywhere, the rows where the chunks meet included, must still be
+    // caught, with the full read's message.
+    void ratesOnlyCatchesAGapWhereChunksMeet() {
+        QByteArray head = "t_s,rate_dps\n";
+        std::vector<QByteArray> rows;
+        const int n = 100000; // 2.3 MB: more than one chunk
+        for (int i = 0; i < n; ++i)
+            rows.push_back(QByteArray::number(i * 0.01, 'f', 2).rightJustified(10, '0') + ',' +
+                           QByteArray::number(0.5 + 1e-4 * (i % 89), 'f', 6) + '\n');
+        ReadOptions o;
+        o.ratesOnly = true;
+        QByteArray all = head;
+        for (const auto& r : rows)
+            all += r;
+        const auto whole = write("ro-whole.csv", all);
+        const GyroLog good = ok(readGyroLog(whole, o));
+        QCOMPARE(good.rates_dps.size(), std::size_t(n));
+        QCOMPARE(rates(good), rates(ok(readGyroLog(whole))));
+        QCOMPARE(good.tau0_s, ok(readGyroLog(whole)).tau0_s);
+        // Rows of one width put the chunk starts at rows n k / cores (+1): drop one row near each of them,
+        // for up to 8 cores, so that one interval of 2 tau0 lies exactly where two chunks meet.
+        std::vector<int> dropped;
+        for (int cores = 2; cores <= 8; ++cores)
+            for (int k = 1; k < cores; ++k)
+                for (int d = -2; d <= 2; ++d)
+                    dropped.push_back(n * k / cores + d);
+        std::sort(dropped.begin(), dropped.end());
+        dropped.erase(std::unique(dropped.begin(), dropped.end()), dropped.end());
+        for (int drop : dropped) {
+            QByteArray csv = head;
+            for (int i = 0; i < n; ++i)
+                if (i != drop)
+                    csv += rows[static_cast<std::size_t>(i)];
+            const auto q = write("ro-gap.csv", csv);
+            const auto fast = readGyroLog(q, o);
+            QVERIFY2(std::holds_alternative<LogError>(fast),
+                     qPrintable(QString("row %1 dropped, not caught").arg(drop)));
+            const auto full = readGyroLog(q);
+            QVERIFY(std::holds_alternative<LogError>(full));
+            QCOMPARE(std::get<LogError>(fast).message, std::get<LogError>(full).message);
+            QCOMPARE(std::get<LogError>(fast).line, long(drop) + 2); // the row after the gap
+        }
+        // The other checks of a ratesOnly read: --rate-hz against t_s, and --allow-non-uniform.
+        o.rateHz = 50.0;
+        expectError(readGyroLog(whole, o), whole, 1, "disagrees with the t_s column");
+        o.rateHz = 0.0;
+        QByteArray gap = head;
+        for (int i = 0; i < n; ++i)
+            if (i != n / 3)
+                gap += rows[static_cast<std::size_t>(i)];
+        const auto g = write("ro-gap-allowed.csv", gap);
+        o.allowNonUniform = true;
+        const GyroLog allowed = ok(readGyroLog(g, o));
+        QCOMPARE(allowed.rates_dps.size(), std::size_t(n - 1));
+        QVERIFY(std::fabs(allowed.tau0_s - 0.01 * (n - 1) / (n - 2)) < 1e-12);
+    }
+
+    // The reader goes through a fixed buffer: a line longer than it (here a 1.5 MB comment inside the data)
+    // must neither be cut nor shift the line numbers after it.
+    void linesLongerThanTheReadBuffer() {
+        QByteArray csv = "t_s,rate_dps\n";
+        for (int i = 0; i < 1000; ++i) {
+            csv += QByteArray::number(i * 0.01, 'f', 2) + ",1\n";
+            if (i == 500)
+                csv += "# " + QByteArray(1500000, 'x') + '\n';
+        }
+        csv += "10.00,oops\n";
+        const auto p = write("longline.csv", csv);
+        expectError(readGyroLog(p), p, 1003, "'oops' is not a number");
+        csv.chop(11);
+        const auto q = write("longline-ok.csv", csv);
+        QCOMPARE(ok(readGyroLog(q)).samples.size(), std::size_t(1000));
     }
 
     // --- session folder ---
@@ -282,6 +359,12 @@ private slots:
         const GyroLog plain = ok(readGyroLog(write("no-final-newline.csv", rows + ",0")));
         QCOMPARE(plain.samples.size(), std::size_t(4));
         QCOMPARE(plain.samples.back().rate_dps, 4.0);
+        // A torn tail longer than one backward read (64 kB) is dropped just the same.
+        QVERIFY(d.mkpath("session-long-tear"));
+        write("session-long-tear/samples.csv",
+              "t_s,rate_dps\n0,1\n0.01,2\n0.02,3\n0.03," + QByteArray(200000, '7'));
+        const GyroLog longTear = ok(readGyroLog(dir_.filePath("session-long-tear").toStdString()));
+        QCOMPARE(longTear.samples.size(), std::size_t(3));
     }
 };
 
