@@ -5,3 +5,6 @@ add_executable(northseek-bench ${NORTHSEEK_BENCH_SOURCES})
 target_link_libraries(northseek-bench PRIVATE benchmark::benchmark_main northseek_core northseek_widgets
                                               northseek_resources Qt6::Widgets)
 northseek_target_warnings(northseek-bench)
+# The CLI's end-to-end figure (issue #3: `northseek-cli allan` on the 2.52 M-row CSV) is timed as a fresh process.
+add_dependencies(northseek-bench northseek-cli)
+target_compile_definitions(northseek-bench PRIVATE NORTHSEEK_CLI_PATH="$<TARGET_FILE:northseek-cli>")

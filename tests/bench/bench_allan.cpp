@@ -9,8 +9,12 @@
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
+#include <cstdlib>
+#include <fcntl.h>
 #include <random>
+#include <spawn.h>
 #include <string>
+#include <sys/wait.h>
 #include <vector>
 
 namespace {
@@ -176,5 +180,28 @@ void BM_ParseCurveFit2520kRows(benchmark::State& state) {
     }
 }
 BENCHMARK(BM_ParseCurveFit2520kRows)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The same as a user runs it: `northseek-cli allan FILE --taus log:100 --json` as a fresh process (start-up,
+// first-touch page faults and printing included), output to /dev/null. Target < 250 ms.
+void BM_CliAllanEndToEnd2520kRows(benchmark::State& state) {
+    std::string path = gyroLogCsv();
+    char cli[] = NORTHSEEK_CLI_PATH;
+    char allan[] = "allan", taus[] = "--taus", grid[] = "log:100", json[] = "--json";
+    char* argv[] = {cli, allan, path.data(), taus, grid, json, nullptr};
+    posix_spawn_file_actions_t io;
+    posix_spawn_file_actions_init(&io);
+    posix_spawn_file_actions_addopen(&io, 1, "/dev/null", O_WRONLY, 0);
+    for (auto _ : state) {
+        pid_t pid = 0;
+        int status = 0;
+        if (posix_spawn(&pid, cli, &io, nullptr, argv, environ) != 0 || waitpid(pid, &status, 0) != pid ||
+            !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+            state.SkipWithError("northseek-cli allan failed");
+            break;
+        }
+    }
+    posix_spawn_file_actions_destroy(&io);
+}
+BENCHMARK(BM_CliAllanEndToEnd2520kRows)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 
 } // namespace
