@@ -1,6 +1,7 @@
 // northseek-cli: headless NorthSeek. `northseek-cli <command> [options]`; exit codes in commands.h.
 #include "app/cli/cli_support.h"
 #include "app/cli/commands.h"
+#include "core/numeric_locale.h"
 #include "core/version.h"
 
 #include <QApplication>
@@ -94,6 +95,7 @@ int main(int argc, char** argv) {
     } else {
         app = std::make_unique<QCoreApplication>(argc, argv);
     }
+    northseek::useCNumericLocale();
     QCoreApplication::setApplicationName(QStringLiteral("northseek-cli"));
     QCoreApplication::setOrganizationName(QStringLiteral("NorthSeek"));
     QCoreApplication::setApplicationVersion(QString::fromLatin1(northseek::versionString()));

@@ -1,5 +1,6 @@
 // northseek: the bench operator's window.
 #include "app/gui/main_window.h"
+#include "core/numeric_locale.h"
 #include "core/version.h"
 #include "widgets/theme/theme.h"
 
@@ -15,6 +16,7 @@
 
 int main(int argc, char** argv) {
     QApplication app(argc, argv);
+    northseek::useCNumericLocale();
     QApplication::setApplicationName(QStringLiteral("NorthSeek"));
     QApplication::setOrganizationName(QStringLiteral("NorthSeek"));
     QApplication::setApplicationVersion(QString::fromLatin1(northseek::versionString()));

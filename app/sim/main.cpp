@@ -1,6 +1,7 @@
 // northseek-sim: the simulated bench as two pseudo-terminals speaking the real protocols (issue #5).
 // Prints one JSON line with the pty paths on stdout, then runs until SIGINT/SIGTERM or --duration.
 #include "core/io/emulators/simulated_bench.h"
+#include "core/numeric_locale.h"
 #include "core/version.h"
 
 #include <QCommandLineParser>
@@ -36,6 +37,7 @@ bool toDouble(const QString& text, double* out) {
 
 int main(int argc, char** argv) {
     QCoreApplication app(argc, argv);
+    northseek::useCNumericLocale();
     QCoreApplication::setApplicationName(QStringLiteral("northseek-sim"));
     QCoreApplication::setApplicationVersion(QString::fromLatin1(northseek::versionString()));
 

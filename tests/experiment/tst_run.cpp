@@ -15,6 +15,7 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <clocale>
 #include <cmath>
 #include <csignal>
 
@@ -27,8 +28,10 @@ struct Result {
     QByteArray out, err;
 };
 
-Result cli(const QStringList& args, int timeoutMs = 120000) {
+Result cli(const QStringList& args, int timeoutMs = 120000,
+           const QProcessEnvironment& env = QProcessEnvironment::systemEnvironment()) {
     QProcess p;
+    p.setProcessEnvironment(env);
     p.start(QStringLiteral(NORTHSEEK_CLI_EXE), args);
     Result r;
     if (!p.waitForFinished(timeoutMs)) {
@@ -243,6 +246,38 @@ private slots:
                 n += p.toObject().value("samples").toInt();
         QVERIFY2(n >= 12000, qPrintable(QString::number(n)));
         qInfo("fault in position %d: %ld dwell samples", faultPosition + 1, n);
+        compareWithAnalyze(res, dir);
+    }
+
+    // Under a German locale (decimal comma) the bench still talks, the session keeps decimal points and reads
+    // back to the same heading: no number NorthSeek exchanges follows the locale. (Once the simulated gyro
+    // wrote "0,123" and the run stalled.) cmake/install-deps.sh generates de_DE.UTF-8.
+    void germanLocaleRunsTheBench() {
+        const std::string before = std::setlocale(LC_NUMERIC, nullptr);
+        QVERIFY2(std::setlocale(LC_NUMERIC, "de_DE.UTF-8"), "de_DE.UTF-8 missing: run cmake/install-deps.sh");
+        std::setlocale(LC_NUMERIC, before.c_str());
+        QTemporaryDir tmp;
+        const QString plan = writePlan(tmp, "p4.json", fourPositions(30.0, 5.0));
+        const QString dir = tmp.filePath("de");
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        env.insert(QStringLiteral("LC_ALL"), QStringLiteral("de_DE.UTF-8"));
+        env.insert(QStringLiteral("LANG"), QStringLiteral("de_DE.UTF-8"));
+        const Result r = cli({"run", "--plan", plan, "--sim", "--sim-heading", "30", "--accel", "200",
+                              "--latitude", "29.5", "--session-dir", dir, "--json"},
+                             120000, env);
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        const QJsonObject res = json(r.out);
+        QVERIFY(std::isfinite(res.value("heading_deg").toDouble()));
+        QFile samples(QDir(dir).filePath("samples.csv"));
+        QVERIFY(samples.open(QIODevice::ReadOnly));
+        const QList<QByteArray> lines = samples.readAll().split('\n');
+        QByteArray row;
+        for (const QByteArray& l : lines)
+            if (!l.isEmpty() && l[0] >= '0' && l[0] <= '9') {
+                row = l;
+                break;
+            }
+        QVERIFY2(row.count(',') == 5 && row.contains('.'), row.constData()); // t_s,rate_dps,...: six fields
         compareWithAnalyze(res, dir);
     }
 

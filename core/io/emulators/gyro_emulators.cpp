@@ -1,20 +1,29 @@
 #include "core/io/emulators/gyro_emulators.h"
 #include "core/io/codecs/checksums.h"
+#include "core/io/codecs/decode.h"
 #include "core/math/units.h"
 
 #include <QList>
 
 #include <cmath>
-#include <cstdio>
+#include <string>
 
 namespace northseek::emulators {
 
 namespace {
 
-QByteArray fmt(const char* format, double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, format, v);
-    return QByteArray(buf);
+// printf's "%+0W.Df" (sign always, zero padding to width W) without printf: the C library formats with the
+// process locale, and a Qt application runs under the user's, so a German desktop would put decimal commas
+// into the frames.
+QByteArray signedFixed(double v, int width, int decimals) {
+    const std::string s = codecs::formatFixed(v, decimals);
+    if (s == "nan")
+        return "nan";
+    const bool negative = s.front() == '-';
+    QByteArray digits = QByteArray::fromStdString(negative ? s.substr(1) : s);
+    if (digits.size() < width - 1)
+        digits.prepend(QByteArray(width - 1 - digits.size(), '0'));
+    return (negative ? '-' : '+') + digits;
 }
 
 double wrap180(double deg) {
@@ -32,10 +41,9 @@ QByteArray GyrEmulator::formatLine(double t_s, double rate_dps, double temp_c, i
     // t_us is an unsigned 32-bit microsecond counter that wraps (PROTOCOLS.md).
     const auto us =
         static_cast<std::uint32_t>(static_cast<std::uint64_t>(std::llround(t_s * 1e6)) & 0xFFFFFFFFull);
-    char buf[96];
-    std::snprintf(buf, sizeof buf, "GYR,%u,%.6f,%.2f,%d", static_cast<unsigned>(us), rate_dps, temp_c,
-                  status);
-    const QByteArray body(buf);
+    const QByteArray body =
+        "GYR," + QByteArray::number(us) + "," + QByteArray::fromStdString(codecs::formatFixed(rate_dps, 6)) +
+        "," + QByteArray::fromStdString(codecs::formatFixed(temp_c, 2)) + "," + QByteArray::number(status);
     return "$" + body + "*" + QByteArray::fromStdString(codecs::hex(codecs::xor8(body.toStdString()), 2)) +
            "\r\n";
 }
@@ -205,7 +213,10 @@ QByteArray VectorNavEmulator::handleLine(const QByteArray& raw) {
 QByteArray VectorNavEmulator::ymrLine(const double (&v)[12]) {
     QByteArray b = "VNYMR";
     for (int i = 0; i < 12; ++i)
-        b += "," + fmt(i < 3 ? "%+08.3f" : i < 6 ? "%+07.4f" : i < 9 ? "%+07.3f" : "%+09.6f", v[i]);
+        b += "," + (i < 3   ? signedFixed(v[i], 8, 3)
+                    : i < 6 ? signedFixed(v[i], 7, 4)
+                    : i < 9 ? signedFixed(v[i], 7, 3)
+                            : signedFixed(v[i], 9, 6));
     return frame(b);
 }
 
@@ -224,10 +235,10 @@ QByteArray VectorNavEmulator::sampleLine(const GyroSampleContext& s) {
     const double mx = bh * std::cos(az), my = -bh * std::sin(az);
     QByteArray b;
     if (asyncType_ == 19) {
-        b = "VNIMU," + fmt("%+07.4f", mx) + "," + fmt("%+07.4f", my) + "," + fmt("%+07.4f", bz) + "," +
-            fmt("%+07.3f", 0.0) + "," + fmt("%+07.3f", 0.0) + "," + fmt("%+07.3f", -9.80665) + "," +
-            fmt("%+09.6f", gx) + "," + fmt("%+09.6f", gy) + "," + fmt("%+09.6f", gz) + "," +
-            fmt("%+05.1f", s.temperature_c) + "," + fmt("%+07.3f", 101.325);
+        b = "VNIMU," + signedFixed(mx, 7, 4) + "," + signedFixed(my, 7, 4) + "," + signedFixed(bz, 7, 4) +
+            "," + signedFixed(0.0, 7, 3) + "," + signedFixed(0.0, 7, 3) + "," + signedFixed(-9.80665, 7, 3) +
+            "," + signedFixed(gx, 9, 6) + "," + signedFixed(gy, 9, 6) + "," + signedFixed(gz, 9, 6) + "," +
+            signedFixed(s.temperature_c, 5, 1) + "," + signedFixed(101.325, 7, 3);
     } else {
         const double v[12] = {wrap180(s.azimuth_deg), 0.0, 0.0, mx, my, bz, 0.0, 0.0, -9.80665, gx, gy, gz};
         return ymrLine(v);

@@ -15,7 +15,9 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <clocale>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <map>
 #include <mutex>
@@ -171,6 +173,7 @@ private slots:
     void grblOverPty();
     void vectorNavOverPty();
     void gyrLinesAndRate();
+    void framesIgnoreTheLocale();
     void dwellMeansMatchEarthRate();
     void acceleratedEqualsRealTime();
     void faultsLines();
@@ -399,6 +402,26 @@ void TestEmulators::vectorNavOverPty() {
     bench.stop();
 }
 
+// A Qt application runs under the user's locale; the frames must not follow it (a German desktop once got
+// "$GYR,...,0,123456,..." and a stalled bench). cmake/install-deps.sh generates de_DE.UTF-8 for this test.
+void TestEmulators::framesIgnoreTheLocale() {
+    const std::string before = std::setlocale(LC_NUMERIC, nullptr);
+    QVERIFY2(std::setlocale(LC_NUMERIC, "de_DE.UTF-8"), "de_DE.UTF-8 missing: run cmake/install-deps.sh");
+    char probe[16];
+    std::snprintf(probe, sizeof probe, "%.1f", 0.5);
+    const QByteArray inGerman(probe);
+    const QByteArray gyr = GyrEmulator::formatLine(1.5, -0.123456, 25.25, 0);
+    const double v[12] = {-12.5, 0.0, 0.0, 0.2121, -0.2121, 0.4, 0.0, 0.0, -9.80665, 1e-5, -2.5e-5, 0.0};
+    const QByteArray ymr = VectorNavEmulator::ymrLine(v);
+    std::setlocale(LC_NUMERIC, before.c_str());
+    QCOMPARE(inGerman, QByteArray("0,5")); // the locale is really in force while the frames are made
+    const QByteArray body = "GYR,1500000,-0.123456,25.25,0";
+    QCOMPARE(gyr, "$" + body + "*" +
+                      QByteArray::fromStdString(codecs::hex(codecs::xor8(body.toStdString()), 2)) + "\r\n");
+    QCOMPARE(ymr, VectorNavEmulator::frame("VNYMR,-012.500,+000.000,+000.000,+0.2121,-0.2121,+0.4000,+00.000,"
+                                           "+00.000,-09.807,+0.000010,-0.000025,+0.000000"));
+}
+
 void TestEmulators::gyrLinesAndRate() {
     for (double hz : {100.0, 200.0}) {
         auto o = baseOptions();
@@ -477,7 +500,8 @@ void TestEmulators::dwellMeansMatchEarthRate() {
                 truthSum += it->second.earth_dps + it->second.bias_dps;
                 ++n;
             }
-        QVERIFY2(std::abs(n - 2000) <= 1, qPrintable(QString::number(n))); // 20 s at 100 Hz, give or take an edge
+        QVERIFY2(std::abs(n - 2000) <= 1,
+                 qPrintable(QString::number(n))); // 20 s at 100 Hz, give or take an edge
         const double mean = sum / n, se = sigmaWhite / std::sqrt(double(n));
         const double expected = A * std::cos(units::degToRad(30.0 + theta)) + 0.002;
         qInfo("theta %3.0f: mean %.6f  A cos + b %.6f  (truth %.6f, se %.1e)", theta, mean, expected,
