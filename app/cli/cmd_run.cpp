@@ -208,7 +208,7 @@ int runRun(const QStringList& args) {
         QString text = QStringLiteral("state: %1\nsession: %2\n")
                            .arg(experiment::Sequencer::stateName(end), exp.sessionDir());
         if (r.valid)
-            text += QStringLiteral("heading: %1 deg  sigma %2 deg  95 %% [%3, %4] (%5)\n")
+            text += QStringLiteral("heading: %1 deg  sigma %2 deg  95 % [%3, %4] (%5)\n")
                         .arg(r.heading_deg, 0, 'f', 3)
                         .arg(r.sigma_deg, 0, 'f', 3)
                         .arg(r.ci95_low_deg, 0, 'f', 3)
