@@ -230,6 +230,24 @@ private slots:
             plot.appendRawSamples(benchRun(8, 200.0, 20.0, 120.0, 10 + i));
         QVERIFY(plot.rawPointCount() <= RateAnglePlot::maxRawPoints);
         QVERIFY(plot.rawPointCount() >= RateAnglePlot::maxRawPoints / 2);
+
+        // MEMS-level noise (0.06 deg/s = 216 deg/h against a 13 deg/h sinusoid): before there are means the
+        // axis spans the bulk of the raw samples (2nd-98th percentile, about +-2 sigma), not their extremes;
+        // once there are means it is theirs, and the raw points are clipped instead of flattening the curve.
+        RateAnglePlot noisy;
+        noisy.appendRawSamples(benchRun(8, 20.0, 20.0, 120.0, 4, 0.06));
+        noisy.setRawPointsVisible(true);
+        const auto bulk = noisy.rateAxisRange();
+        const double sigmaDegH = 0.06 * 3600.0;
+        QVERIFY2(bulk.second - bulk.first > 3.5 * sigmaDegH && bulk.second - bulk.first < 5.5 * sigmaDegH,
+                 qPrintable(QString("%1 .. %2 deg/h").arg(bulk.first).arg(bulk.second)));
+        noisy.setEstimate(e);
+        const auto withMeans = noisy.rateAxisRange();
+        const double aDegH = a * 3600.0;
+        QVERIFY2(withMeans.first < -aDegH && withMeans.second > aDegH &&
+                     withMeans.second - withMeans.first < 3.0 * aDegH,
+                 qPrintable(QString("%1 .. %2 deg/h").arg(withMeans.first).arg(withMeans.second)));
+        keep(noisy.toImage(QSize(700, 500)), "rate_angle_noisy");
     }
 
     void allanPlotShowsModelAndTerms() {

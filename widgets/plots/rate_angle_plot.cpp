@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace northseek::widgets {
 
@@ -212,6 +213,11 @@ void RateAnglePlot::clear() {
     rebuild();
 }
 
+std::pair<double, double> RateAnglePlot::rateAxisRange() const {
+    const QCPRange r = d_->main->axis(QCPAxis::atLeft)->range();
+    return {r.lower, r.upper};
+}
+
 void RateAnglePlot::rebuild() {
     Impl& d = *d_;
     const double k = unit_ == RateUnit::DegPerHour ? 3600.0 : 1.0;
@@ -261,10 +267,20 @@ void RateAnglePlot::rebuild() {
     if (rawVisible_) {
         QVector<QCPGraphData> rd;
         rd.reserve(static_cast<int>(d.rawPts.size()));
-        for (const auto& pt : d.rawPts) {
+        for (const auto& pt : d.rawPts)
             rd.push_back(QCPGraphData(pt.first, pt.second * k));
-            lo = std::min(lo, pt.second * k);
-            hi = std::max(hi, pt.second * k);
+        if (!(lo <= hi) && rd.size() >= 2) { // nothing else to scale to yet: the bulk of the raw samples
+            std::vector<double> v;
+            v.reserve(static_cast<std::size_t>(rd.size()));
+            for (const auto& pt : rd)
+                v.push_back(pt.value);
+            const auto at = [&v](double q) {
+                const auto i = static_cast<std::ptrdiff_t>(q * static_cast<double>(v.size() - 1));
+                std::nth_element(v.begin(), v.begin() + i, v.end());
+                return v[static_cast<std::size_t>(i)];
+            };
+            lo = at(0.02);
+            hi = at(0.98);
         }
         d.raw->data()->set(rd, false);
         if (!d.rawPts.empty())

@@ -9,6 +9,7 @@
 
 #include <cstddef>
 #include <memory>
+#include <utility>
 #include <vector>
 
 namespace northseek::widgets {
@@ -44,6 +45,10 @@ public:
     bool hasFit() const { return hasFit_; }
     // Model value (deg/s) at a table angle; 0 without a fit.
     double modelDps(double tableDeg) const;
+    // The rate axis's range, in the unit shown: the means, their 95 % bars and the fit; raw samples (noise
+    // ten times the signal for a MEMS gyro) are clipped to it rather than flattening the sinusoid, and set
+    // it only while there are no means yet (their 2nd-98th percentiles).
+    std::pair<double, double> rateAxisRange() const;
 
 protected:
     void applyColors(const PlotColors& colors) override;
