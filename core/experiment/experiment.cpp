@@ -490,8 +490,16 @@ bool Replay::open(const QString& path, double latitudeDeg, QString* error) {
         if (!recording::readSessionInfo(path, &info, &e))
             return failWith(e);
         d->session = info.json;
-        if (!recording::readSessionEvents(path, &d->events, &e))
+        QStringList skipped;
+        if (!recording::readSessionEvents(path, &d->events, &e, &skipped))
             return failWith(e);
+        // Damaged event rows are left out, and said so in the replayed log itself.
+        for (const QString& s : skipped) {
+            Event note;
+            note.kind = QStringLiteral("error");
+            note.message = QStringLiteral("event log row skipped: %1").arg(s);
+            d->events.prepend(note);
+        }
         PlanResult p = parsePlan(info.json.value(QLatin1String("plan")).toObject());
         if (!p)
             return failWith(QStringLiteral("%1: session.json plan: %2").arg(path, p.error));

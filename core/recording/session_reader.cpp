@@ -76,7 +76,8 @@ bool readSessionInfo(const QString& dir, SessionInfo* out, QString* error) {
     return true;
 }
 
-bool readSessionEvents(const QString& dir, QVector<experiment::Event>* out, QString* error) {
+bool readSessionEvents(const QString& dir, QVector<experiment::Event>* out, QString* error,
+                       QStringList* skipped) {
     const QString path = QDir(dir).filePath(QLatin1String(kEventsCsv));
     QFile f(path);
     if (!f.open(QIODevice::ReadOnly)) {
@@ -88,6 +89,12 @@ bool readSessionEvents(const QString& dir, QVector<experiment::Event>* out, QStr
     const qsizetype end = all.lastIndexOf('\n') + 1;
     const QList<QByteArray> lines = all.left(end).split('\n');
     out->clear();
+    if (skipped)
+        skipped->clear();
+    auto skip = [&](int line, const QString& problem) {
+        if (skipped)
+            *skipped << QStringLiteral("%1:%2: %3").arg(path).arg(line).arg(problem);
+    };
     int lineNo = 0;
     for (const QByteArray& raw : lines) {
         ++lineNo;
@@ -97,27 +104,25 @@ bool readSessionEvents(const QString& dir, QVector<experiment::Event>* out, QStr
             continue;
         const QStringList fields = splitCsv(QString::fromUtf8(raw));
         if (fields.size() != 5) {
-            *error = QStringLiteral("%1:%2: expected 5 fields (%3), found %4")
-                         .arg(path)
-                         .arg(lineNo)
-                         .arg(QLatin1String(kEventsHeader))
-                         .arg(fields.size());
-            return false;
+            skip(lineNo, QStringLiteral("expected 5 fields (%1), found %2")
+                             .arg(QLatin1String(kEventsHeader))
+                             .arg(fields.size()));
+            continue;
         }
         experiment::Event e;
         bool ok = true;
         e.t_s = fields[0].isEmpty() ? std::numeric_limits<double>::quiet_NaN() : fields[0].toDouble(&ok);
         const QDateTime host = QDateTime::fromString(fields[1], Qt::ISODateWithMs);
         if (!ok || !host.isValid()) {
-            *error = QStringLiteral("%1:%2: bad time field").arg(path).arg(lineNo);
-            return false;
+            skip(lineNo, QStringLiteral("bad time field"));
+            continue;
         }
         e.host_ms = host.toMSecsSinceEpoch();
         e.kind = fields[2];
         e.position = fields[3].isEmpty() ? -1 : fields[3].toInt(&ok);
         if (!ok) {
-            *error = QStringLiteral("%1:%2: bad position field").arg(path).arg(lineNo);
-            return false;
+            skip(lineNo, QStringLiteral("bad position field"));
+            continue;
         }
         e.message = fields[4];
         out->append(e);

@@ -6,6 +6,7 @@
 
 #include <QJsonObject>
 #include <QString>
+#include <QStringList>
 #include <QVector>
 
 namespace northseek::recording {
@@ -19,7 +20,10 @@ struct SessionInfo {
 
 bool isSessionDir(const QString& path); // a folder with session.json and samples.csv
 bool readSessionInfo(const QString& dir, SessionInfo* out, QString* error);
-// events.csv; complete rows only. Error on a malformed complete row ("events.csv:12: ...").
-bool readSessionEvents(const QString& dir, QVector<experiment::Event>* out, QString* error);
+// events.csv; complete rows only. A malformed complete row is skipped rather than fatal, so that one damaged
+// line does not cost the other events (nor a replay or report of the session); each skipped row is described
+// in *skipped ("events.csv:12: bad time field"), when given. False only when the file cannot be read.
+bool readSessionEvents(const QString& dir, QVector<experiment::Event>* out, QString* error,
+                       QStringList* skipped = nullptr);
 
 } // namespace northseek::recording

@@ -390,6 +390,19 @@ private slots:
         QVERIFY(events > 10);
         QVERIFY(last.valid);
         QCOMPARE(last.heading_deg, json(s.out).value("heading_deg").toDouble());
+
+        // A damaged event row: the session still replays, with every good event, and says what it left out.
+        QFile ev(QDir(tmp.filePath("s")).filePath("events.csv"));
+        QVERIFY(ev.open(QIODevice::Append));
+        ev.write("1.0,not a time,info,,hand-edited\n");
+        ev.close();
+        experiment::Replay damaged;
+        QVERIFY2(damaged.open(tmp.filePath("s"), std::nan(""), &error), qPrintable(error));
+        QCOMPARE(damaged.events().size(), replay.events().size() + 1);
+        QCOMPARE(damaged.events().first().kind, QStringLiteral("error"));
+        QVERIFY2(damaged.events().first().message.startsWith("event log row skipped: ") &&
+                     damaged.events().first().message.endsWith(": bad time field"),
+                 qPrintable(damaged.events().first().message));
     }
 };
 

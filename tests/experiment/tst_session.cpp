@@ -162,6 +162,40 @@ private slots:
         }
     }
 
+    // One damaged row (hand-edited, a disk error) costs that row, not the event log: the rest is read, and
+    // each skipped row is named with its line.
+    void damagedEventRowsAreSkippedAndNamed() {
+        QTemporaryDir tmp;
+        QFile f(tmp.filePath("events.csv"));
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("t_s,host_time,kind,position,message\n"
+                "0.5,2026-12-14T10:00:00.000Z,state,,running\n"
+                "0.6,2026-12-14T10:00:01.000Z,info,\n"              // 4 fields
+                "0.7,yesterday,info,,bad host time\n"               // time
+                "0.8,2026-12-14T10:00:02.000Z,position,two,moved\n" // position
+                "x,2026-12-14T10:00:03.000Z,info,,bad gyro time\n"  // time
+                "0.9,2026-12-14T10:00:04.000Z,fault,1,\"gyro, silent\"\n");
+        f.close();
+        QVector<experiment::Event> events;
+        QStringList skipped;
+        QString error;
+        QVERIFY2(readSessionEvents(tmp.path(), &events, &error, &skipped), qPrintable(error));
+        QCOMPARE(events.size(), 2);
+        QCOMPARE(events[0].message, QStringLiteral("running"));
+        QCOMPARE(events[1].message, QStringLiteral("gyro, silent"));
+        QCOMPARE(events[1].position, 1);
+        const QString path = QDir(tmp.path()).filePath("events.csv");
+        QCOMPARE(skipped,
+                 QStringList({path + ":3: expected 5 fields (t_s,host_time,kind,position,message), found 4",
+                              path + ":4: bad time field", path + ":5: bad position field",
+                              path + ":6: bad time field"}));
+        // Without a list for them, the good rows still come back.
+        QVERIFY(readSessionEvents(tmp.path(), &events, &error));
+        QCOMPARE(events.size(), 2);
+        QVERIFY(!readSessionEvents(tmp.filePath("nowhere"), &events, &error));
+        QVERIFY(error.contains("events.csv"));
+    }
+
     void sessionJsonReplacedAtomically() {
         QTemporaryDir tmp;
         const QString dir = tmp.filePath("s3");

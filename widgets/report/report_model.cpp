@@ -146,10 +146,13 @@ void readEvents(const QString& dir, ReportModel* m) {
     }
     QVector<experiment::Event> events;
     QString error;
-    if (!recording::readSessionEvents(dir, &events, &error)) {
+    QStringList skipped;
+    if (!recording::readSessionEvents(dir, &events, &error, &skipped)) {
         m->notesForReader << QStringLiteral("The event log could not be read: %1").arg(error);
         return;
     }
+    for (const QString& s : skipped)
+        m->notesForReader << QStringLiteral("A damaged event log row was left out: %1").arg(s);
     for (const experiment::Event& e : events) {
         EventRow r;
         r.t_s = e.t_s;
