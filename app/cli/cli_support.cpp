@@ -17,7 +17,8 @@ int fail(const QString& command, const QString& message, int code) {
 int parseOrExit(QCommandLineParser& parser, const QString& command, const QString& description,
                 const QStringList& args) {
     parser.setApplicationDescription(description);
-    const QCommandLineOption help({QStringLiteral("h"), QStringLiteral("help")}, QStringLiteral("Show this help."));
+    const QCommandLineOption help({QStringLiteral("h"), QStringLiteral("help")},
+                                  QStringLiteral("Show this help."));
     parser.addOption(help);
     QStringList full = args;
     full.prepend(QStringLiteral("northseek-cli ") + command);

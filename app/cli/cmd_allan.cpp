@@ -5,6 +5,7 @@
 #include "app/cli/commands.h"
 #include "core/math/allan/allan.h"
 #include "core/math/allan/noise_fit.h"
+#include "core/recording/estimate_json.h"
 #include "core/recording/gyro_log.h"
 
 #include <QElapsedTimer>
@@ -30,16 +31,6 @@ QJsonArray array(const std::vector<double>& v) {
     for (double x : v)
         a.append(num(x));
     return a;
-}
-
-QJsonObject noiseObject(const NoiseModel& m) {
-    QJsonObject o;
-    o.insert(QStringLiteral("quantization_deg"), num(m.quantization_deg));
-    o.insert(QStringLiteral("arw_deg_per_sqrt_h"), num(m.arw_deg_per_sqrt_h));
-    o.insert(QStringLiteral("bias_instability_deg_per_h"), num(m.bias_instability_deg_per_h));
-    o.insert(QStringLiteral("rrw_deg_per_h_per_sqrt_h"), num(m.rrw_deg_per_h_per_sqrt_h));
-    o.insert(QStringLiteral("rate_ramp_deg_per_h2"), num(m.rate_ramp_deg_per_h2));
-    return o;
 }
 
 QJsonValue readout(const allan::SlopeReadout& r) {
@@ -191,8 +182,8 @@ int runAllan(const QStringList& args) {
             alpha.append(allan::alphaOf(t));
         o.insert(QStringLiteral("noise_alpha"), alpha);
         if (fit.ok) {
-            o.insert(QStringLiteral("noise"), noiseObject(fit.model));
-            o.insert(QStringLiteral("noise_sigma"), noiseObject(fit.sigma));
+            o.insert(QStringLiteral("noise"), recording::noiseModelToJson(fit.model));
+            o.insert(QStringLiteral("noise_sigma"), recording::noiseModelToJson(fit.sigma));
         } else {
             o.insert(QStringLiteral("noise"), QJsonValue(QJsonValue::Null));
             o.insert(QStringLiteral("noise_sigma"), QJsonValue(QJsonValue::Null));

@@ -4,6 +4,7 @@
 #include "app/cli/commands.h"
 #include "core/math/northfinding/estimators.h"
 #include "core/math/northfinding/planner.h"
+#include "core/recording/estimate_json.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -174,13 +175,7 @@ int runPlan(const QStringList& args) {
         o.insert(QStringLiteral("latitude_deg"), req.latitude_deg);
         o.insert(QStringLiteral("time_s"), req.time_s);
         o.insert(QStringLiteral("target_deg"), num(req.target_deg));
-        QJsonObject n;
-        n.insert(QStringLiteral("quantization_deg"), req.noise.quantization_deg);
-        n.insert(QStringLiteral("arw_deg_per_sqrt_h"), req.noise.arw_deg_per_sqrt_h);
-        n.insert(QStringLiteral("bias_instability_deg_per_h"), req.noise.bias_instability_deg_per_h);
-        n.insert(QStringLiteral("rrw_deg_per_h_per_sqrt_h"), req.noise.rrw_deg_per_h_per_sqrt_h);
-        n.insert(QStringLiteral("rate_ramp_deg_per_h2"), req.noise.rate_ramp_deg_per_h2);
-        o.insert(QStringLiteral("noise"), n);
+        o.insert(QStringLiteral("noise"), recording::noiseModelToJson(req.noise));
         QJsonArray schemes;
         for (const auto& p : r.schemes) {
             QJsonObject s;

@@ -14,6 +14,42 @@ QJsonValue num(double v) {
 
 } // namespace
 
+QJsonObject noiseModelToJson(const NoiseModel& m) {
+    QJsonObject o;
+    o.insert(QStringLiteral("quantization_deg"), num(m.quantization_deg));
+    o.insert(QStringLiteral("arw_deg_per_sqrt_h"), num(m.arw_deg_per_sqrt_h));
+    o.insert(QStringLiteral("bias_instability_deg_per_h"), num(m.bias_instability_deg_per_h));
+    o.insert(QStringLiteral("rrw_deg_per_h_per_sqrt_h"), num(m.rrw_deg_per_h_per_sqrt_h));
+    o.insert(QStringLiteral("rate_ramp_deg_per_h2"), num(m.rate_ramp_deg_per_h2));
+    return o;
+}
+
+bool noiseModelFromJson(const QJsonObject& o, NoiseModel* out, QString* error) {
+    if (!o.value(QStringLiteral("arw_deg_per_sqrt_h")).isDouble()) {
+        *error = QStringLiteral("no noise model (needs \"noise\": {\"arw_deg_per_sqrt_h\": ...})");
+        return false;
+    }
+    auto get = [&](const char* k) { return o.value(QLatin1String(k)).toDouble(0.0); };
+    NoiseModel m;
+    m.quantization_deg = get("quantization_deg");
+    m.arw_deg_per_sqrt_h = get("arw_deg_per_sqrt_h");
+    m.bias_instability_deg_per_h = get("bias_instability_deg_per_h");
+    m.rrw_deg_per_h_per_sqrt_h = get("rrw_deg_per_h_per_sqrt_h");
+    m.rate_ramp_deg_per_h2 = get("rate_ramp_deg_per_h2");
+    for (double v : {m.quantization_deg, m.arw_deg_per_sqrt_h, m.bias_instability_deg_per_h,
+                     m.rrw_deg_per_h_per_sqrt_h, m.rate_ramp_deg_per_h2})
+        if (!std::isfinite(v) || v < 0.0) {
+            *error = QStringLiteral("noise terms must be finite and >= 0");
+            return false;
+        }
+    if (!(m.arw_deg_per_sqrt_h > 0.0)) {
+        *error = QStringLiteral("the noise model has no angle random walk (arw_deg_per_sqrt_h must be > 0)");
+        return false;
+    }
+    *out = m;
+    return true;
+}
+
 QJsonObject headingEstimateToJson(const HeadingEstimate& e) {
     QJsonObject o;
     o.insert(QStringLiteral("method"), QString::fromStdString(e.method));

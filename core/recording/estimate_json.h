@@ -3,12 +3,21 @@
 // method, amplitude_dps, latitude_from_amplitude_deg, positions [{table_deg, mean_rate_dps, samples, ...}],
 // plus the extensions (valid, error, diagnostics, sigma_basis, ...). Used by `analyze`, `run` output and
 // session.json. Non-finite numbers are written as null (JSON has no NaN).
+#include "core/math/noise_model.h"
 #include "core/math/northfinding/heading_estimate.h"
 
 #include <QJsonObject>
+#include <QString>
 
 namespace northseek::recording {
 
 QJsonObject headingEstimateToJson(const HeadingEstimate& estimate);
+
+// The IEEE 952 terms under the keys of `allan --json` "noise" (quantization_deg, arw_deg_per_sqrt_h,
+// bias_instability_deg_per_h, rrw_deg_per_h_per_sqrt_h, rate_ramp_deg_per_h2); non-finite values as null.
+QJsonObject noiseModelToJson(const NoiseModel& model);
+// The reverse, checked: every term finite and >= 0, and an angle random walk > 0 (every estimator needs one).
+// Absent terms are 0. False and *error (one line, no file name) otherwise.
+bool noiseModelFromJson(const QJsonObject& object, NoiseModel* out, QString* error);
 
 } // namespace northseek::recording

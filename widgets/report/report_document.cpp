@@ -7,6 +7,7 @@
 #include "widgets/report/report_plots.h"
 
 #include "core/math/units.h"
+#include "core/recording/estimate_json.h"
 #include "core/version.h"
 
 #include <QAbstractTextDocumentLayout>
@@ -644,17 +645,8 @@ QJsonObject allanJson(const AllanSummary& a) {
     o.insert(QStringLiteral("ci_low"), arr(a.ciLow));
     o.insert(QStringLiteral("ci_high"), arr(a.ciHigh));
     if (a.fitOk) {
-        auto terms = [&](const NoiseModel& n) {
-            QJsonObject t;
-            t.insert(QStringLiteral("quantization_deg"), jnum(n.quantization_deg));
-            t.insert(QStringLiteral("arw_deg_per_sqrt_h"), jnum(n.arw_deg_per_sqrt_h));
-            t.insert(QStringLiteral("bias_instability_deg_per_h"), jnum(n.bias_instability_deg_per_h));
-            t.insert(QStringLiteral("rrw_deg_per_h_per_sqrt_h"), jnum(n.rrw_deg_per_h_per_sqrt_h));
-            t.insert(QStringLiteral("rate_ramp_deg_per_h2"), jnum(n.rate_ramp_deg_per_h2));
-            return t;
-        };
-        o.insert(QStringLiteral("noise"), terms(a.model));
-        o.insert(QStringLiteral("noise_sigma"), terms(a.sigma));
+        o.insert(QStringLiteral("noise"), recording::noiseModelToJson(a.model));
+        o.insert(QStringLiteral("noise_sigma"), recording::noiseModelToJson(a.sigma));
     } else {
         o.insert(QStringLiteral("error"), a.message);
     }
