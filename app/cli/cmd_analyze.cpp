@@ -8,8 +8,10 @@
 #include "core/math/northfinding/estimators.h"
 #include "core/recording/estimate_json.h"
 #include "core/recording/gyro_log.h"
+#include "core/recording/session_reader.h"
 
 #include <QFile>
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -42,27 +44,9 @@ bool readNoiseModel(const QString& spec, NoiseModel* out, QString* error) {
     QJsonObject o = doc.object();
     if (o.value(QStringLiteral("noise")).isObject())
         o = o.value(QStringLiteral("noise")).toObject();
-    if (!o.value(QStringLiteral("arw_deg_per_sqrt_h")).isDouble()) {
-        *error =
-            QStringLiteral("%1: no noise model (needs \"noise\": {\"arw_deg_per_sqrt_h\": ...})").arg(spec);
-        return false;
-    }
-    auto get = [&](const char* k) { return o.value(QLatin1String(k)).toDouble(0.0); };
-    out->quantization_deg = get("quantization_deg");
-    out->arw_deg_per_sqrt_h = get("arw_deg_per_sqrt_h");
-    out->bias_instability_deg_per_h = get("bias_instability_deg_per_h");
-    out->rrw_deg_per_h_per_sqrt_h = get("rrw_deg_per_h_per_sqrt_h");
-    out->rate_ramp_deg_per_h2 = get("rate_ramp_deg_per_h2");
-    for (double v : {out->quantization_deg, out->arw_deg_per_sqrt_h, out->bias_instability_deg_per_h,
-                     out->rrw_deg_per_h_per_sqrt_h, out->rate_ramp_deg_per_h2})
-        if (!std::isfinite(v) || v < 0.0) {
-            *error = QStringLiteral("%1: noise terms must be finite and >= 0").arg(spec);
-            return false;
-        }
-    if (!(out->arw_deg_per_sqrt_h > 0.0)) {
-        *error =
-            QStringLiteral("%1: the noise model has no angle random walk (arw_deg_per_sqrt_h must be > 0)")
-                .arg(spec);
+    QString problem;
+    if (!recording::noiseModelFromJson(o, out, &problem)) {
+        *error = QStringLiteral("%1: %2").arg(spec, problem);
         return false;
     }
     return true;
@@ -191,8 +175,8 @@ int runAnalyze(const QStringList& args) {
         noise = nm;
     }
 
-    // The estimators use every sample's own t_s, so a hole in the stream (a recorded device fault, after which
-    // the experiment engine repeats the position) is not an error for them (issue #7).
+    // The estimators use every sample's own t_s, so a hole in the stream (a recorded device fault, after
+    // which the experiment engine repeats the position) is not an error for them (issue #7).
     recording::ReadOptions readOptions;
     readOptions.allowNonUniform = true;
     auto result = recording::readGyroLog(pos.first().toStdString(), readOptions);
@@ -220,6 +204,18 @@ int runAnalyze(const QStringList& args) {
                         .arg(file),
                     BadInput);
 
+    // A session that recorded its sensor brings the noise model `--sensor` would give (run and replay use it
+    // too, so analyze prints what the run printed).
+    QString noiseFrom;
+    if (!noise && QFileInfo(pos.first()).isDir()) {
+        recording::SessionInfo info;
+        QString ignored;
+        if (recording::readSessionInfo(pos.first(), &info, &ignored))
+            if (const auto recorded = recording::recordedSensor(info.json)) {
+                noise = recorded->noise;
+                noiseFrom = recorded->name;
+            }
+    }
     fo.latitude_deg = lat;
     fo.noise = noise;
     const auto means = positionMeans(log.samples, dwell);
@@ -275,6 +271,12 @@ int runAnalyze(const QStringList& args) {
         return kalman();
     };
 
+    // Said in the readable output; the JSON says sigma_basis "noise model", as the run's own result does.
+    const QString noiseLine =
+        noiseFrom.isEmpty()
+            ? QString()
+            : QStringLiteral("noise model: the recorded sensor %1 (session.json; --sensor overrides)\n")
+                  .arg(noiseFrom);
     if (m != QLatin1String("all")) {
         const HeadingEstimate e = run(m);
         if (!e.valid)
@@ -285,7 +287,7 @@ int runAnalyze(const QStringList& args) {
             o.insert(QStringLiteral("file"), file);
             printOut(QString::fromUtf8(QJsonDocument(o).toJson(QJsonDocument::Indented)));
         } else {
-            printOut(describe(e));
+            printOut(noiseLine + describe(e));
         }
         return Ok;
     }
@@ -315,7 +317,7 @@ int runAnalyze(const QStringList& args) {
         o.insert(QStringLiteral("methods"), arr);
         printOut(QString::fromUtf8(QJsonDocument(o).toJson(QJsonDocument::Indented)));
     } else {
-        printOut(text);
+        printOut(noiseLine + text);
     }
     return Ok;
 }

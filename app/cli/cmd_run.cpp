@@ -67,6 +67,10 @@ int runRun(const QStringList& args) {
         {"gyro", "Gyro serial port.", "PORT"},
         {"gyro-protocol", "gyr|vectornav|csv|murata.", "P", "gyr"},
         {"latitude", "Latitude, deg (north positive).", "DEG"},
+        {"sensor",
+         "The gyro's sensor preset (scc1300, adis16495, fog) or sensor JSON; recorded with its noise model, "
+         "which weighs the dwells in the estimates (default with --sim: --sim-sensor).",
+         "PRESET"},
         {"out", "Folder in which the session folder is created.", "DIR"},
         {"session-dir", "Exactly this (new) session folder instead of one inside --out.", "DIR"},
         {"notes", "Operator notes for session.json.", "TEXT"},
@@ -107,6 +111,7 @@ int runRun(const QStringList& args) {
     c.outDir = parser.value("out");
     c.sessionDir = parser.value("session-dir");
     c.notes = parser.value("notes");
+    c.sensor = parser.value("sensor");
     c.simulated = sim;
     if (sim) {
         bool ok = false;

@@ -419,6 +419,7 @@ bool MainWindow::startRun(QString* error) {
     cfg.simulated = devices_->simulated();
     cfg.sim = devices_->simulatedSettings();
     cfg.devices = devices_->deviceSettings();
+    cfg.sensor = devices_->sensorName(); // recorded with its noise model, which then weighs the dwells
     saveSettings();
 
     resetViews();
@@ -717,7 +718,8 @@ void MainWindow::onFinished(const QString& state, const QString& message) {
             addRecent(sessionDir_);
     } else if (replay_ && stream_->staticPlan == false && !replay_->samples().empty() &&
                !lastEstimate_.valid) {
-        const HeadingEstimate r = xp::estimateForPlan(runPlan_, replay_->samples(), runLatitude_);
+        const HeadingEstimate r =
+            xp::estimateForPlan(runPlan_, replay_->samples(), runLatitude_, replay_->sensorNoise());
         if (r.valid)
             onEstimate(r);
     }

@@ -21,7 +21,8 @@
 
 namespace northseek::experiment {
 
-HeadingEstimate estimateForPlan(const Plan& plan, const std::vector<Sample>& samples, double latitudeDeg) {
+HeadingEstimate estimateForPlan(const Plan& plan, const std::vector<Sample>& samples, double latitudeDeg,
+                                const std::optional<NoiseModel>& noise) {
     if (plan.scheme == Scheme::Continuous) {
         northfinding::ContinuousOptions o;
         o.latitude_deg = latitudeDeg;
@@ -29,6 +30,7 @@ HeadingEstimate estimateForPlan(const Plan& plan, const std::vector<Sample>& sam
     }
     northfinding::FitOptions o;
     o.latitude_deg = latitudeDeg;
+    o.noise = noise;
     return northfinding::estimateFit(samples, o);
 }
 
@@ -44,9 +46,10 @@ QJsonObject identityJson(const io::DeviceIdentity& id) {
 }
 
 // Results of every method that applies to the recorded dwell data, for session.json.
-QJsonArray resultsPerMethod(const Plan& plan, const std::vector<Sample>& data, double latitudeDeg) {
+QJsonArray resultsPerMethod(const Plan& plan, const std::vector<Sample>& data, double latitudeDeg,
+                            const std::optional<NoiseModel>& noise) {
     QJsonArray out;
-    out.append(recording::headingEstimateToJson(estimateForPlan(plan, data, latitudeDeg)));
+    out.append(recording::headingEstimateToJson(estimateForPlan(plan, data, latitudeDeg, noise)));
     if (plan.scheme != Scheme::Positions)
         return out;
     const std::vector<PositionMean> means = northfinding::positionMeans(data);
@@ -73,6 +76,7 @@ struct Experiment::Impl {
     QSet<QString> lost;
     HeadingEstimate result;
     bool finished = false;
+    std::optional<NoiseModel> sensorNoise; // the recorded sensor's
 };
 
 Experiment::Experiment(const ExperimentConfig& config, QObject* parent)
@@ -184,6 +188,22 @@ bool Experiment::start(QString* error) {
                                        {"rate_hz", c.sim.rateHz > 0 ? c.sim.rateHz : sensor->rate_hz},
                                        {"faults", faults}});
     }
+    // The sensor, before anything moves: a wrong name stops here, not after an hour of dwells.
+    QJsonObject sensorJson;
+    if (const QString spec = !c.sensor.isEmpty() ? c.sensor
+                             : c.simulated       ? c.sim.sensor
+                                                 : QString();
+        !spec.isEmpty()) {
+        QString e;
+        const std::optional<SensorSpec> sensor = emulators::resolveSensor(spec, &e);
+        if (!sensor)
+            return failWith(QStringLiteral("sensor: %1").arg(e));
+        sensorJson = QJsonObject{{"name", QString::fromStdString(sensor->name)},
+                                 {"spec", spec},
+                                 {"noise", recording::noiseModelToJson(sensor->noise)}};
+        if (sensor->noise.arw_deg_per_sqrt_h > 0.0)
+            d->sensorNoise = sensor->noise;
+    }
     QString e;
     d->table = io::makeTurntable(dev.turntableProtocol, dev.turntablePort, dev.turntable, &e);
     if (!d->table)
@@ -207,6 +227,8 @@ bool Experiment::start(QString* error) {
                              {"notes", c.notes},
                              {"plan", planToJson(c.plan)},
                              {"devices", devicesJson}};
+    if (!sensorJson.isEmpty())
+        d->session.insert(QStringLiteral("sensor"), sensorJson);
     const QString dir =
         !c.sessionDir.isEmpty()
             ? c.sessionDir
@@ -225,8 +247,8 @@ bool Experiment::start(QString* error) {
     so.connectTimeoutS = c.connectTimeoutS;
     const Plan plan = c.plan;
     const double lat = c.latitude_deg;
-    so.estimator = [plan, lat](const std::vector<Sample>& data, bool) {
-        return estimateForPlan(plan, data, lat);
+    so.estimator = [plan, lat, noise = d->sensorNoise](const std::vector<Sample>& data, bool) {
+        return estimateForPlan(plan, data, lat, noise);
     };
     m_seq = std::make_unique<Sequencer>(c.plan, so);
     Sequencer* seq = m_seq.get();
@@ -356,8 +378,9 @@ bool Experiment::start(QString* error) {
     connect(seq, &Sequencer::finished, this, [this, seq](Sequencer::State st, const QString& message) {
         d->result = seq->lastEstimate();
         if (st == Sequencer::State::Done && seq->plan().scheme != Scheme::Static)
-            d->session.insert(QStringLiteral("results"),
-                              resultsPerMethod(seq->plan(), seq->recordedSamples(), m_config.latitude_deg));
+            d->session.insert(
+                QStringLiteral("results"),
+                resultsPerMethod(seq->plan(), seq->recordedSamples(), m_config.latitude_deg, d->sensorNoise));
         d->session.insert(QStringLiteral("state"), Sequencer::stateName(st));
         d->session.insert(QStringLiteral("end_time"), isoNow());
         if (!message.isEmpty())
@@ -400,7 +423,8 @@ struct Replay::Impl {
     int nextEvent = 0;
     double speed = 0.0;
     QElapsedTimer clock;
-    std::vector<Sample> data; // dwell samples so far (what the live estimator would have seen)
+    std::vector<Sample> data;        // dwell samples so far (what the live estimator would have seen)
+    std::optional<NoiseModel> noise; // the recorded sensor's
     int lastPosition = -1;
     int positions = 0;
 };
@@ -437,7 +461,7 @@ Replay::Replay(QObject* parent) : QObject(parent), d(std::make_unique<Impl>()) {
                 emit eventRaised(d->events[d->nextEvent++]);
             emit samplesReady(batch);
             if (positionDone && d->positions >= 2 && d->plan.scheme == Scheme::Positions)
-                emit estimateUpdated(estimateForPlan(d->plan, d->data, d->latitude));
+                emit estimateUpdated(estimateForPlan(d->plan, d->data, d->latitude, d->noise));
             emit progress(d->positions, static_cast<int>(planSteps(d->plan).size()), tLast - t0,
                           d->samples.back().t_s - tLast);
         }
@@ -446,7 +470,7 @@ Replay::Replay(QObject* parent) : QObject(parent), d(std::make_unique<Impl>()) {
             while (d->nextEvent < d->events.size())
                 emit eventRaised(d->events[d->nextEvent++]);
             if (d->plan.scheme != Scheme::Static)
-                emit estimateUpdated(estimateForPlan(d->plan, d->data, d->latitude));
+                emit estimateUpdated(estimateForPlan(d->plan, d->data, d->latitude, d->noise));
             emit finished(Sequencer::State::Done, QString());
         }
     });
@@ -466,6 +490,9 @@ const Plan& Replay::plan() const {
 double Replay::latitudeDeg() const {
     return d->latitude;
 }
+std::optional<NoiseModel> Replay::sensorNoise() const {
+    return d->noise;
+}
 QJsonObject Replay::sessionJson() const {
     return d->session;
 }
@@ -483,6 +510,7 @@ bool Replay::open(const QString& path, double latitudeDeg, QString* error) {
     d->samples = std::move(g.samples);
     d->events.clear();
     d->session = {};
+    d->noise.reset();
     d->latitude = std::isfinite(latitudeDeg) ? latitudeDeg : recording::metadataNumber(g, "latitude_deg");
     if (recording::isSessionDir(path)) {
         recording::SessionInfo info;
@@ -490,6 +518,8 @@ bool Replay::open(const QString& path, double latitudeDeg, QString* error) {
         if (!recording::readSessionInfo(path, &info, &e))
             return failWith(e);
         d->session = info.json;
+        if (const auto sensor = recording::recordedSensor(info.json))
+            d->noise = sensor->noise;
         QStringList skipped;
         if (!recording::readSessionEvents(path, &d->events, &e, &skipped))
             return failWith(e);

@@ -12,6 +12,7 @@
 #include "core/io/device_state.h"
 #include "core/io/gyro_source.h"
 #include "core/io/turntable.h"
+#include "core/math/noise_model.h"
 #include "core/math/northfinding/heading_estimate.h"
 #include "core/math/sample.h"
 
@@ -22,6 +23,7 @@
 #include <QVector>
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace northseek::experiment {
@@ -49,9 +51,14 @@ struct SimulatedBenchSettings {
 struct ExperimentConfig {
     Plan plan;
     double latitude_deg = 0.0;
-    QString outDir;        // the session folder is created inside it ("YYYYMMDD-HHMMSS")
-    QString sessionDir;    // or exactly this folder (must not hold a session yet); wins over outDir
-    QString notes;         // operator notes, into session.json
+    QString outDir;     // the session folder is created inside it ("YYYYMMDD-HHMMSS")
+    QString sessionDir; // or exactly this folder (must not hold a session yet); wins over outDir
+    QString notes;      // operator notes, into session.json
+    // The gyro's sensor preset or sensor JSON file, recorded in session.json "sensor" with its noise model,
+    // which then weighs the dwells in every estimate (live, final, analyze, replay, report). Empty: the
+    // simulated bench's sensor when simulated, else none (the fit then infers the noise from the dwells'
+    // scatter).
+    QString sensor;
     bool simulated = true; // true: SimulatedBench with `sim`; false: real ports with `devices`
     SimulatedBenchSettings sim;
     DeviceSettings devices;
@@ -64,7 +71,10 @@ struct ExperimentConfig {
 // prints is what `northseek-cli analyze SESSION_DIR` prints: the N-position fit for positions plans, the
 // continuous-rotation regression for continuous plans. `samples` is the stream as recorded (all phases): the
 // estimators find the dwells themselves, exactly as they do in samples.csv.
-HeadingEstimate estimateForPlan(const Plan& plan, const std::vector<Sample>& samples, double latitudeDeg);
+// With a noise model (the session's recorded sensor), positions plans use GLS with the model's dwell-mean
+// covariance, as `analyze --sensor` does.
+HeadingEstimate estimateForPlan(const Plan& plan, const std::vector<Sample>& samples, double latitudeDeg,
+                                const std::optional<NoiseModel>& noise = std::nullopt);
 
 class Experiment : public QObject {
     Q_OBJECT
@@ -127,6 +137,8 @@ public:
     const Plan& plan() const; // from session.json; for a CSV, inferred (positions or static)
     double latitudeDeg() const;
     QJsonObject sessionJson() const; // empty for a CSV
+    // The recorded sensor's noise model (session.json "sensor"), which the replayed estimates use.
+    std::optional<NoiseModel> sensorNoise() const;
 
 signals:
     void progress(int position, int count, double elapsedS, double remainingS);

@@ -1,4 +1,5 @@
 #include "core/recording/session_reader.h"
+#include "core/recording/estimate_json.h"
 #include "core/recording/session_writer.h"
 
 #include <QDateTime>
@@ -74,6 +75,16 @@ bool readSessionInfo(const QString& dir, SessionInfo* out, QString* error) {
     out->latitudeDeg = out->json.value(QLatin1String("latitude_deg")).toDouble(std::nan(""));
     out->complete = !out->state.isEmpty() && out->state != QLatin1String("running");
     return true;
+}
+
+std::optional<RecordedSensor> recordedSensor(const QJsonObject& session) {
+    const QJsonObject s = session.value(QLatin1String("sensor")).toObject();
+    RecordedSensor r;
+    r.name = s.value(QLatin1String("name")).toString();
+    QString ignored;
+    if (!noiseModelFromJson(s.value(QLatin1String("noise")).toObject(), &r.noise, &ignored))
+        return std::nullopt;
+    return r;
 }
 
 bool readSessionEvents(const QString& dir, QVector<experiment::Event>* out, QString* error,

@@ -3,11 +3,14 @@
 // (core/recording/gyro_log.h), which understands session folders. Tolerates what a crash leaves behind: a
 // last line without its newline is ignored, a session.json still saying "running" is reported as such.
 #include "core/experiment/event.h"
+#include "core/math/noise_model.h"
 
 #include <QJsonObject>
 #include <QString>
 #include <QStringList>
 #include <QVector>
+
+#include <optional>
 
 namespace northseek::recording {
 
@@ -17,6 +20,15 @@ struct SessionInfo {
     double latitudeDeg = 0.0;
     bool complete = false; // the writer closed it (state is not "running")
 };
+
+// session.json "sensor": {"name", "spec", "noise": {...}}, written when the run knew its gyro (a sensor
+// preset chosen, or the simulated bench's sensor). Its noise model lets analyze, replay and the report weigh
+// the dwells by it (GLS), as `--sensor` would. nullopt when absent or unusable.
+struct RecordedSensor {
+    QString name; // "scc1300"
+    NoiseModel noise;
+};
+std::optional<RecordedSensor> recordedSensor(const QJsonObject& sessionJson);
 
 bool isSessionDir(const QString& path); // a folder with session.json and samples.csv
 bool readSessionInfo(const QString& dir, SessionInfo* out, QString* error);

@@ -2,11 +2,13 @@
 // sequencer, recorder), `analyze` on the session it wrote, kill -9 in the middle of a run, a gyro hang-up
 // fault, SIGINT, `simulate`, and Replay of a recorded session.
 #include "core/experiment/experiment.h"
+#include "core/math/noise/sensor_spec.h"
 #include "core/recording/gyro_log.h"
 #include "core/recording/session_reader.h"
 
 #include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -279,6 +281,42 @@ private slots:
             }
         QVERIFY2(row.count(',') == 5 && row.contains('.'), row.constData()); // t_s,rate_dps,...: six fields
         compareWithAnalyze(res, dir);
+    }
+
+    // The run records its sensor (here the simulated one) with the noise model, and every estimate weighs the
+    // dwells by it: the run's result, analyze on the session (which says so), and the replay.
+    void sessionRecordsItsSensor() {
+        QTemporaryDir tmp;
+        const QString plan = writePlan(tmp, "p4.json", fourPositions(30.0, 5.0));
+        const QString dir = tmp.filePath("adis");
+        const Result r = cli({"run", "--plan", plan, "--sim", "--sim-sensor", "adis16495", "--sim-heading",
+                              "80", "--accel", "200", "--latitude", "29.5", "--session-dir", dir, "--json"});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        QCOMPARE(json(r.out).value("sigma_basis").toString(), QStringLiteral("noise model"));
+        recording::SessionInfo info;
+        QString error;
+        QVERIFY2(recording::readSessionInfo(dir, &info, &error), qPrintable(error));
+        const QJsonObject sensor = info.json.value("sensor").toObject();
+        QCOMPARE(sensor.value("name").toString(), QStringLiteral("adis16495"));
+        const auto preset = sensorPreset("adis16495");
+        QVERIFY(preset);
+        const auto recorded = recording::recordedSensor(info.json);
+        QVERIFY(recorded);
+        QCOMPARE(recorded->noise.arw_deg_per_sqrt_h, preset->noise.arw_deg_per_sqrt_h);
+        QCOMPARE(recorded->noise.bias_instability_deg_per_h, preset->noise.bias_instability_deg_per_h);
+        compareWithAnalyze(json(r.out), dir);
+        const Result text = cli({"analyze", dir});
+        QVERIFY2(text.out.contains("noise model: the recorded sensor adis16495"), text.out.constData());
+        experiment::Replay replay;
+        QVERIFY2(replay.open(dir, std::nan(""), &error), qPrintable(error));
+        QVERIFY(replay.sensorNoise());
+        QCOMPARE(replay.sensorNoise()->arw_deg_per_sqrt_h, preset->noise.arw_deg_per_sqrt_h);
+        // A sensor that does not exist stops the run before anything moves.
+        const Result bad = cli({"run", "--plan", plan, "--sim", "--sensor", "no-such-gyro", "--accel", "200",
+                                "--latitude", "29.5", "--session-dir", tmp.filePath("bad")});
+        QVERIFY(bad.exitCode != 0);
+        QVERIFY2(bad.err.contains("sensor") && bad.err.contains("no-such-gyro"), bad.err.constData());
+        QVERIFY(!QFileInfo::exists(tmp.filePath("bad/samples.csv")));
     }
 
     // SIGINT stops the run cleanly: the table stops, the session is closed as "aborted" and kept.
