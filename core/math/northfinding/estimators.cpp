@@ -218,8 +218,18 @@ void setHeadingFromComponents(HeadingEstimate& e, double c, double s, double var
         amp > 0.0 ? std::sqrt(std::max(0.0, c * c * varC + s * s * varS + 2.0 * c * s * covCS)) / amp
                   : std::sqrt(0.5 * (varC + varS));
     e.heading_deg = angles::wrap360(radToDeg(std::atan2(s, c)));
+    // The linearised sigma is the spread across the (c, s) vector divided by its length. Noise can stretch
+    // the fitted amplitude far past the Earth rate (three dwells 20 deg apart once gave 240 deg/h for 13),
+    // and the sigma then shrank with it: the heading is only as well known as the spread against the true
+    // amplitude, so with the latitude known the smaller of the two divides. 180 deg: nothing known.
+    double amplitudeForSigma = amp;
+    if (std::isfinite(latitudeDeg))
+        amplitudeForSigma = std::min(amp, units::horizontalEarthRateDegPerS(latitudeDeg));
     const double sigma =
-        amp > 0.0 ? radToDeg(std::sqrt(std::max(0.0, headingVariance(c, s, varC, varS, covCS)))) : 180.0;
+        amplitudeForSigma > 0.0
+            ? std::min(180.0, radToDeg(std::sqrt(std::max(0.0, headingVariance(c, s, varC, varS, covCS))) *
+                                       amp / amplitudeForSigma))
+            : 180.0;
     e.sigma_deg = sigma;
     const double half = std::min(180.0, z * sigma);
     e.ci95_low_deg = angles::wrap360(e.heading_deg - half);

@@ -153,6 +153,45 @@ private slots:
                                                         means.size() / 3600.0))) < 1e-12);
         }
     }
+    // Three dwells 20 deg apart (the start of a 36-position sweep): the noise of the means dwarfs how little
+    // the Earth rate changes over so short an arc, the fitted amplitude comes out many times the Earth rate,
+    // and the sigma must not shrink with it. A Monte Carlo over such starts: the 95 % interval covers the
+    // truth.
+    void shortArcSigmaIsHonest() {
+        const double lat = 29.5, a = units::horizontalEarthRateDegPerS(lat);
+        const double semDps = 30.0 / 3600.0; // 30 deg/h per mean, as a 3-minute MEMS dwell gives
+        std::mt19937 gen(7);
+        std::normal_distribution<double> noise(0.0, semDps);
+        int covered = 0, runs = 0, inflated = 0;
+        for (int r = 0; r < 400; ++r) {
+            const double h = 9.0 * (r % 40);
+            std::vector<PositionMean> means;
+            for (int i = 0; i < 3; ++i) {
+                PositionMean m;
+                m.table_deg = 10.0 * i;
+                m.t_mid_s = 200.0 * i;
+                m.duration_s = 180.0;
+                m.samples = 18000;
+                m.mean_rate_dps = a * std::cos(units::degToRad(h + m.table_deg)) + 1e-3 + noise(gen);
+                m.sem_dps = semDps;
+                means.push_back(m);
+            }
+            FitOptions o;
+            o.latitude_deg = lat;
+            o.drift = DriftModel::None;
+            const auto e = estimateFit(means, o);
+            QVERIFY(e.valid);
+            QVERIFY(e.sigma_deg <= 180.0);
+            inflated += e.amplitude_dps > 3.0 * a ? 1 : 0;
+            covered += covers(e, h) ? 1 : 0;
+            ++runs;
+        }
+        qInfo("short arc: amplitude > 3x Earth rate in %d of %d, 95 %% coverage %.1f %%", inflated, runs,
+              100.0 * covered / runs);
+        QVERIFY(inflated > runs / 2); // the case this is about
+        QVERIFY2(covered >= 0.93 * runs, qPrintable(QString::number(covered)));
+    }
+
     void fitQuadraticDriftAndTemperature() {
         MeanSim s;
         s.heading_deg = 222.0;
