@@ -235,11 +235,13 @@ void readSession(const QJsonObject& s, ReportModel* m) {
             d.identity = pickString(o, {"identity", "serial", "id", "firmware"});
             d.port = pickString(o, {"port", "path"});
             d.protocol = pickString(o, {"protocol"});
-            // Whatever else identifies the device (a simulated bench has a seed and a sensor, not a serial).
+            // Whatever else identifies the device (a simulated bench has a seed and a sensor, not a serial);
+            // port and protocol have their own fields.
             if (d.model.isEmpty() && d.identity.isEmpty()) {
                 QStringList rest;
                 for (auto it = o.constBegin(); it != o.constEnd(); ++it)
-                    if (!it->isObject() && !it->isArray())
+                    if (!it->isObject() && !it->isArray() && it.key() != QLatin1String("port") &&
+                        it.key() != QLatin1String("path") && it.key() != QLatin1String("protocol"))
                         rest << QStringLiteral("%1 %2").arg(it.key(), it->toVariant().toString());
                 d.model = rest.join(QStringLiteral(", "));
             }
