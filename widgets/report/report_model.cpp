@@ -172,7 +172,7 @@ void readEvents(const QString& dir, ReportModel* m) {
 void readSession(const QJsonObject& s, ReportModel* m) {
     m->sessionId = pickString(s, {"session_id", "id", "name"});
     if (m->sessionId.isEmpty())
-        m->sessionId = QFileInfo(m->dir).fileName();
+        m->sessionId = QDir(m->dir).dirName(); // also with a trailing slash
     m->startTime = pickString(s, {"start_time", "start", "started", "started_at", "start_utc"});
     m->endTime = pickString(s, {"end_time", "end", "ended", "ended_at", "end_utc"});
     m->notes = pickString(s, {"notes", "operator_notes", "note"});
@@ -404,12 +404,20 @@ void computeAllan(ReportModel* m) {
     }
 }
 
-// The noise model the planner's prediction is drawn with: this session's Allan fit, else the sensor preset.
+// The noise model the recomputed Kalman filter and the planner's prediction use: the sensor the session
+// recorded, else its preset by name, else this session's Allan fit. On a positions session the fit comes
+// last: it sees only mean-removed dwells, too short for bias instability, and tunes optimistically. A static
+// session is the measurement of the noise itself, so there its fit comes first.
 std::optional<NoiseModel> predictionNoise(const ReportModel& m) {
-    if (m.allan.fitOk && m.allan.model.arw_deg_per_sqrt_h > 0)
+    const bool measured = m.allan.fitOk && m.allan.model.arw_deg_per_sqrt_h > 0;
+    if (m.isStatic && measured)
         return m.allan.model;
+    if (const auto recorded = recording::recordedSensor(m.session))
+        return recorded->noise;
     if (const auto spec = sensorPreset(m.sensor.toStdString()))
         return spec->noise;
+    if (measured)
+        return m.allan.model;
     return std::nullopt;
 }
 
@@ -429,6 +437,8 @@ void recomputeMethods(ReportModel* m) {
         const std::vector<PositionMean> means = northfinding::positionMeans(m->samples);
         northfinding::FitOptions fo;
         fo.latitude_deg = lat;
+        if (const auto recorded = recording::recordedSensor(m->session)) // as the run weighed them
+            fo.noise = recorded->noise;
         computed.push_back(northfinding::estimateFit(means, fo));
         computed.push_back(northfinding::estimateFourPosition(means, lat));
         computed.push_back(northfinding::estimateTwoPosition(means, lat));
