@@ -14,14 +14,27 @@
 #include <QTranslator>
 #include <cstdio>
 
-int main(int argc, char** argv) {
-    QApplication app(argc, argv);
-    northseek::useCNumericLocale();
-    QApplication::setApplicationName(QStringLiteral("NorthSeek"));
-    QApplication::setOrganizationName(QStringLiteral("NorthSeek"));
-    QApplication::setApplicationVersion(QString::fromLatin1(northseek::versionString()));
-    QApplication::setWindowIcon(QIcon(QStringLiteral(":/icons/northseek.svg")));
+namespace {
 
+// --help and --version answer without a display (over ssh, in scripts): they need no QApplication.
+bool wantsOnlyText(int argc, char** argv) {
+    for (int i = 1; i < argc; ++i) {
+        const QByteArray a(argv[i]);
+        if (a == "-h" || a == "--help" || a == "--help-all" || a == "-?" || a == "-v" || a == "--version")
+            return true;
+    }
+    return false;
+}
+
+// Without any display Qt aborts with a paragraph about platform plugins; say what to do instead.
+bool haveDisplay() {
+    return !qEnvironmentVariableIsEmpty("DISPLAY") || !qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY") ||
+           !qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM");
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
     QCommandLineParser parser;
     parser.setApplicationDescription(
         QStringLiteral("NorthSeek: find true north with a MEMS gyroscope on a motorized turntable."));
@@ -56,6 +69,25 @@ int main(int argc, char** argv) {
                                       QStringLiteral("NAME"));
     parser.addOptions({versionOpt, simulateOpt, accelOpt, planOpt, autostartOpt, openOpt, shotOpt,
                        shotAfterOpt, quitAfterShotOpt, langOpt, themeOpt});
+    if (wantsOnlyText(argc, argv)) {
+        QCoreApplication textOnly(argc, argv);
+        parser.process(textOnly); // --help prints and exits here
+        std::printf("%s\n", northseek::versionLine("northseek").c_str());
+        return 0;
+    }
+    if (!haveDisplay()) {
+        std::fprintf(stderr,
+                     "northseek: no display (DISPLAY is not set): run it on a desktop, as `xvfb-run -a "
+                     "northseek ...`, or with QT_QPA_PLATFORM=offscreen\n");
+        return 1;
+    }
+
+    QApplication app(argc, argv);
+    northseek::useCNumericLocale();
+    QApplication::setApplicationName(QStringLiteral("NorthSeek"));
+    QApplication::setOrganizationName(QStringLiteral("NorthSeek"));
+    QApplication::setApplicationVersion(QString::fromLatin1(northseek::versionString()));
+    QApplication::setWindowIcon(QIcon(QStringLiteral(":/icons/northseek.svg")));
     parser.process(app);
 
     if (parser.isSet(versionOpt)) {

@@ -27,10 +27,14 @@ struct Result {
     QString out;
     QString err;
 };
-Result runExe(const QString& exe, const QStringList& args) {
+// display false: no DISPLAY, WAYLAND_DISPLAY or QT_QPA_PLATFORM at all, as over ssh or in a script.
+Result runExe(const QString& exe, const QStringList& args, bool display = true) {
     QProcess p;
     QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
     env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
+    if (!display)
+        for (const char* v : {"QT_QPA_PLATFORM", "DISPLAY", "WAYLAND_DISPLAY"})
+            env.remove(QLatin1String(v));
     p.setProcessEnvironment(env);
     p.start(exe, args);
     if (!p.waitForFinished(30000)) {
@@ -62,7 +66,7 @@ private slots:
     void versionLines() {
         QFETCH(QString, exe);
         QFETCH(QString, name);
-        const Result r = runExe(exe, {QStringLiteral("--version")});
+        const Result r = runExe(exe, {QStringLiteral("--version")}, false); // no display needed
         QCOMPARE(r.exitCode, 0);
         const QString expected = QString::fromStdString(northseek::versionLine(name.toStdString())) + "\n";
         QCOMPARE(r.out, expected);
@@ -71,10 +75,18 @@ private slots:
     void helpTexts_data() { versionLines_data(); }
     void helpTexts() {
         QFETCH(QString, exe);
-        const Result r = runExe(exe, {QStringLiteral("--help")});
+        const Result r = runExe(exe, {QStringLiteral("--help")}, false); // no display needed
         QCOMPARE(r.exitCode, 0);
         QVERIFY2(r.out.contains(QStringLiteral("Usage:")), qPrintable(r.out));
         QVERIFY(r.out.count(QLatin1Char('\n')) >= 4);
+    }
+    // Without a display the window cannot open: one line saying what to do, not Qt's plugin paragraph.
+    void guiWithoutDisplaySaysWhatToDo() {
+        const Result r = runExe(QStringLiteral(NORTHSEEK_GUI_EXE), {QStringLiteral("--simulate")}, false);
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY2(r.err.startsWith(QStringLiteral("northseek: no display")) && r.err.contains("xvfb-run") &&
+                     r.err.count(QLatin1Char('\n')) == 1,
+                 qPrintable(r.err));
     }
     void cliListsEveryCommand() {
         const Result r = runExe(QStringLiteral(NORTHSEEK_CLI_EXE), {QStringLiteral("--help")});
