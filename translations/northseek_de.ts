@@ -539,6 +539,10 @@ Nordsuche mit einem MEMS-Gyroskop auf einem Drehtisch.</translation>
         <translation>Drehratenrampe (+1)</translation>
     </message>
     <message>
+        <source>&lt; %1 (not resolved)</source>
+        <translation>&lt; %1 (nicht aufgelöst)</translation>
+    </message>
+    <message>
         <source>ARW  N = %1 °/√h</source>
         <translation>ARW  N = %1 °/√h</translation>
     </message>

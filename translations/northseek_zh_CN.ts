@@ -539,6 +539,10 @@ North finding with a MEMS gyroscope on a turntable.</source>
         <translation>速率斜坡（+1）</translation>
     </message>
     <message>
+        <source>&lt; %1 (not resolved)</source>
+        <translation>&lt; %1（未分辨）</translation>
+    </message>
+    <message>
         <source>ARW  N = %1 °/√h</source>
         <translation>ARW  N = %1 °/√h</translation>
     </message>

@@ -280,6 +280,18 @@ private slots:
         QVERIFY2(d1 >= 270.0 && d0 <= 0.664, qPrintable(QStringLiteral("%1 %2").arg(d0).arg(d1)));
         QVERIFY(plot.modelSummary().contains(QStringLiteral("0.45")));
         QVERIFY(plot.modelSummary().contains(QStringLiteral("N = 0.45")));
+        // With sigmas: a resolved term is "value ± sigma", one the fit set to zero an upper limit.
+        NoiseModel unresolved = m, sigma;
+        unresolved.rrw_deg_per_h_per_sqrt_h = 0.0;
+        sigma.arw_deg_per_sqrt_h = 0.0025;
+        sigma.bias_instability_deg_per_h = 0.1;
+        sigma.rrw_deg_per_h_per_sqrt_h = 230.0;
+        plot.setNoiseModel(unresolved, sigma);
+        QVERIFY2(plot.modelSummary().contains(QStringLiteral("N = 0.45 ± 0.0025")),
+                 qPrintable(plot.modelSummary()));
+        QVERIFY2(plot.modelSummary().contains(QStringLiteral("K = < 2.3e+02 (not resolved)")),
+                 qPrintable(plot.modelSummary()));
+        plot.setNoiseModel(m);
         const QImage img = plot.toImage(QSize(800, 500));
         keep(img, "allan");
         const PlotColors c = plotColors(false);

@@ -213,12 +213,17 @@ void AllanPlot::devRange(double& lo, double& hi) const {
 QString AllanPlot::modelSummary() const {
     if (!hasModel_)
         return {};
-    // "value" or "value ± sigma" (3 significant digits; the sigma says how many of them mean something).
+    // "value" or "value ± sigma" (3 significant digits; the sigma says how many of them mean something). A
+    // term the non-negative fit set to zero carries a 1-sigma upper limit instead: "< limit, not resolved"
+    // (as `northseek-cli allan` says it), not "0 ± limit".
     auto num = [this](double v, double NoiseModel::*field) {
         const QString value = QString::number(v, 'g', 3);
         if (!hasSigma_ || !(sigma_.*field > 0.0) || !std::isfinite(sigma_.*field))
             return value;
-        return QStringLiteral("%1 ± %2").arg(value, QString::number(sigma_.*field, 'g', 2));
+        const QString sigma = QString::number(sigma_.*field, 'g', 2);
+        if (v == 0.0)
+            return tr("< %1 (not resolved)").arg(sigma);
+        return QStringLiteral("%1 ± %2").arg(value, sigma);
     };
     QStringList lines;
     lines << tr("Fitted noise model")
