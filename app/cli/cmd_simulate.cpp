@@ -19,6 +19,7 @@
 #include <QJsonDocument>
 
 #include <cmath>
+#include <optional>
 
 namespace northseek::cli {
 
@@ -106,6 +107,17 @@ int runSimulate(const QStringList& args) {
                         {"notes", QStringLiteral("northseek-cli simulate (models only)")},
                         {"plan", experiment::planToJson(*plan.plan)},
                         {"devices", QJsonObject{{"simulated_bench", simJson}}}};
+    // A session records its sensor as `run` does, and its estimate weighs the dwells by the sensor's model
+    // (so `analyze` on it prints the same); a bare CSV has nowhere to say it, so neither uses it.
+    std::optional<NoiseModel> noise;
+    if (!toCsv) {
+        session.insert(QStringLiteral("sensor"),
+                       QJsonObject{{"name", QString::fromStdString(sensor->name)},
+                                   {"spec", parser.value("sensor")},
+                                   {"noise", recording::noiseModelToJson(sensor->noise)}});
+        if (sensor->noise.arw_deg_per_sqrt_h > 0.0)
+            noise = sensor->noise;
+    }
     const std::vector<std::pair<QString, QString>> meta{
         {QStringLiteral("latitude_deg"), QString::number(latitude, 'g', QLocale::FloatingPointShortest)},
         {QStringLiteral("plan"), plan.plan->name},
@@ -135,9 +147,9 @@ int runSimulate(const QStringList& args) {
 
     experiment::Sequencer::Options so;
     const experiment::Plan p = *plan.plan;
-    so.estimator = [p, latitude](const std::vector<Sample>& data, bool final) {
+    so.estimator = [p, latitude, noise](const std::vector<Sample>& data, bool final) {
         // Only the final estimate: nobody watches a simulation live, and the fit per position costs O(n).
-        return final ? experiment::estimateForPlan(p, data, latitude) : HeadingEstimate{};
+        return final ? experiment::estimateForPlan(p, data, latitude, noise) : HeadingEstimate{};
     };
     experiment::Sequencer seq(p, so);
     qint64 rows = 0;

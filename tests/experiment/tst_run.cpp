@@ -398,6 +398,13 @@ private slots:
         QFile fs(tmp.filePath("session/samples.csv"));
         QVERIFY(fs.open(QIODevice::ReadOnly));
         QVERIFY(fs.readAll() == ca); // the folder's samples.csv is the same file
+        // The session records its sensor, its estimate uses the model, and analyze on it agrees.
+        const QJsonObject sim = json(d.out);
+        QCOMPARE(sim.value("sigma_basis").toString(), QStringLiteral("noise model"));
+        const Result as = cli({"analyze", tmp.filePath("session"), "--json"});
+        QVERIFY2(as.exitCode == 0, as.err.constData());
+        QCOMPARE(json(as.out).value("heading_deg").toDouble(), sim.value("heading_deg").toDouble());
+        QCOMPARE(json(as.out).value("sigma_deg").toDouble(), sim.value("sigma_deg").toDouble());
     }
 
     // Replay feeds a recorded session through the same signals and recomputes the same estimate.
