@@ -1,10 +1,20 @@
-# Thin executables. Each subcommand of the CLI lives in its own cmd_*.cpp.
+# Thin executables. Each subcommand of the CLI lives in its own cmd_*.cpp. `report` alone needs the widgets, so it
+# is its own executable, which `northseek-cli report` execs: the other commands load only QtCore.
+add_library(northseek_cli_support STATIC cli/cli_support.h cli/cli_support.cpp cli/commands.h)
+target_link_libraries(northseek_cli_support PUBLIC Qt6::Core)
+target_include_directories(northseek_cli_support PUBLIC ${CMAKE_SOURCE_DIR})
+northseek_target_warnings(northseek_cli_support)
+
 add_executable(northseek-cli
-    cli/main.cpp cli/commands.h cli/cli_support.h cli/cli_support.cpp
-    cli/cmd_allan.cpp cli/cmd_analyze.cpp cli/cmd_plan.cpp cli/cmd_run.cpp cli/cmd_simulate.cpp cli/cmd_report.cpp)
-target_link_libraries(northseek-cli PRIVATE northseek_core northseek_resources northseek_widgets
-                                           $<TARGET_NAME_IF_EXISTS:northseek_report>)
+    cli/main.cpp cli/cmd_allan.cpp cli/cmd_analyze.cpp cli/cmd_plan.cpp cli/cmd_run.cpp cli/cmd_simulate.cpp)
+target_link_libraries(northseek-cli PRIVATE northseek_cli_support northseek_core northseek_resources)
 northseek_target_warnings(northseek-cli)
+
+add_executable(northseek-cli-report cli/report_main.cpp cli/cmd_report.cpp)
+target_link_libraries(northseek-cli-report PRIVATE northseek_cli_support northseek_report northseek_widgets
+                                                  northseek_core northseek_resources)
+northseek_target_warnings(northseek-cli-report)
+add_dependencies(northseek-cli northseek-cli-report) # whoever builds the CLI gets all of its commands
 
 add_executable(northseek-sim sim/main.cpp)
 target_link_libraries(northseek-sim PRIVATE northseek_core northseek_resources)
@@ -25,4 +35,4 @@ qt_add_translations(northseek
     SOURCES ${NORTHSEEK_TR_SOURCES}
     LUPDATE_OPTIONS -no-obsolete -locations none)
 
-install(TARGETS northseek northseek-cli northseek-sim RUNTIME DESTINATION bin)
+install(TARGETS northseek northseek-cli northseek-cli-report northseek-sim RUNTIME DESTINATION bin)

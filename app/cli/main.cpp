@@ -4,37 +4,54 @@
 #include "core/numeric_locale.h"
 #include "core/version.h"
 
-#include <QApplication>
 #include <QCoreApplication>
-#include <QDir>
+#include <QFile>
 #include <QMap>
-#include <functional>
-#include <memory>
 
 #include <cerrno>
-#include <sys/stat.h>
+#include <cstring>
+#include <functional>
 #include <unistd.h>
+#include <vector>
 
 namespace {
 
 struct Command {
     const char* summary;
-    std::function<int(const QStringList&)> run;
-    bool needsGui; // report renders plots with widgets, offscreen
+    std::function<int(const QStringList&)> run; // null: carried out by the helper executable below
 };
+
+// `report` renders plots with widgets: it lives in northseek-cli-report (report_main.cpp), next to this
+// executable, which takes over this process (same pid, streams and exit code).
+int execReportHelper(char** argv) {
+    const QByteArray helper =
+        QFile::encodeName(QCoreApplication::applicationDirPath() + QStringLiteral("/northseek-cli-report"));
+    argv[0] = const_cast<char*>(helper.constData());
+    // argv[1] is "report": the helper takes the command's own arguments.
+    std::vector<char*> rest{argv[0]};
+    for (int i = 2; argv[i]; ++i)
+        rest.push_back(argv[i]);
+    rest.push_back(nullptr);
+    ::execv(helper.constData(), rest.data());
+    return northseek::cli::fail(
+        QStringLiteral("report"),
+        QStringLiteral("cannot start %1 (%2): it is built and installed next to "
+                       "northseek-cli")
+            .arg(QFile::decodeName(helper), QString::fromLocal8Bit(std::strerror(errno))),
+        northseek::cli::Failure);
+}
 
 const QMap<QString, Command>& commands() {
     using namespace northseek::cli;
     static const QMap<QString, Command> table{
-        {QStringLiteral("allan"),
-         {"Allan deviation and noise model of a gyro log or session", runAllan, false}},
-        {QStringLiteral("analyze"), {"heading from a gyro log or session", runAnalyze, false}},
-        {QStringLiteral("plan"), {"predicted accuracy versus time for each scheme", runPlan, false}},
+        {QStringLiteral("allan"), {"Allan deviation and noise model of a gyro log or session", runAllan}},
+        {QStringLiteral("analyze"), {"heading from a gyro log or session", runAnalyze}},
+        {QStringLiteral("plan"), {"predicted accuracy versus time for each scheme", runPlan}},
         {QStringLiteral("run"),
-         {"carry out a plan on the bench (or the simulated bench) and record it", runRun, false}},
+         {"carry out a plan on the bench (or the simulated bench) and record it", runRun}},
         {QStringLiteral("simulate"),
-         {"write what a run would record, without serial or real time", runSimulate, false}},
-        {QStringLiteral("report"), {"PDF or HTML report of a session", runReport, true}},
+         {"write what a run would record, without serial or real time", runSimulate}},
+        {QStringLiteral("report"), {"PDF or HTML report of a session", nullptr}},
     };
     return table;
 }
@@ -78,23 +95,9 @@ int main(int argc, char** argv) {
         return fail(first, QStringLiteral("unknown command (commands: %1)").arg(commands().keys().join(", ")),
                     UsageError);
 
-    // The report draws the same plot widgets as the GUI, so it needs a QApplication; headless by default.
-    std::unique_ptr<QCoreApplication> app;
-    if (it->needsGui) {
-        if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
-            qputenv("QT_QPA_PLATFORM", "offscreen");
-        // Without XDG_RUNTIME_DIR (cron, CI, ssh -T) QStandardPaths prints a warning that would make the
-        // one-line error contract two lines; give it a private directory instead.
-        if (qEnvironmentVariableIsEmpty("XDG_RUNTIME_DIR")) {
-            const QByteArray dir =
-                QDir::tempPath().toLocal8Bit() + "/northseek-runtime-" + QByteArray::number(getuid());
-            if (::mkdir(dir.constData(), 0700) == 0 || errno == EEXIST)
-                qputenv("XDG_RUNTIME_DIR", dir);
-        }
-        app = std::make_unique<QApplication>(argc, argv);
-    } else {
-        app = std::make_unique<QCoreApplication>(argc, argv);
-    }
+    QCoreApplication app(argc, argv);
+    if (!it->run)
+        return execReportHelper(argv);
     northseek::useCNumericLocale();
     QCoreApplication::setApplicationName(QStringLiteral("northseek-cli"));
     QCoreApplication::setOrganizationName(QStringLiteral("NorthSeek"));
