@@ -23,3 +23,19 @@ foreach(target zaber grbl gyr vectornav stream)
     math(EXPR _timeout "${NORTHSEEK_FUZZ_SECONDS} * 2 + 60")
     set_tests_properties(fuzz_${target} PROPERTIES LABELS fuzz TIMEOUT ${_timeout})
 endforeach()
+
+# The gyro log reader, differentially (full read against ratesOnly). Reads files, so it runs with fewer, larger
+# inputs than the decoders; gyro_log.cpp is compiled in for coverage, Qt comes from the system.
+add_executable(fuzz_gyro_log fuzz_gyro_log.cpp ${CMAKE_SOURCE_DIR}/core/recording/gyro_log.cpp)
+target_include_directories(fuzz_gyro_log PRIVATE ${CMAKE_SOURCE_DIR})
+target_link_libraries(fuzz_gyro_log PRIVATE Qt6::Core Eigen3::Eigen)
+target_compile_options(fuzz_gyro_log PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
+target_link_options(fuzz_gyro_log PRIVATE -fsanitize=fuzzer,address,undefined)
+set_target_properties(fuzz_gyro_log PROPERTIES AUTOMOC OFF AUTOUIC OFF)
+northseek_target_warnings(fuzz_gyro_log)
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/corpus_gyro_log)
+add_test(NAME fuzz_gyro_log
+         COMMAND fuzz_gyro_log -max_total_time=${NORTHSEEK_FUZZ_SECONDS} -seed=1 -max_len=4096
+                 ${CMAKE_CURRENT_BINARY_DIR}/corpus_gyro_log ${CMAKE_CURRENT_SOURCE_DIR}/corpus/gyro_log)
+math(EXPR _timeout "${NORTHSEEK_FUZZ_SECONDS} * 2 + 60")
+set_tests_properties(fuzz_gyro_log PROPERTIES LABELS fuzz TIMEOUT ${_timeout})
