@@ -621,8 +621,20 @@ Nordsuche mit einem MEMS-Gyroskop auf einem Drehtisch.</translation>
         <translation>Ein simulierter Drehtisch und Gyro an Pseudo-Terminals, mit den echten Protokollen.</translation>
     </message>
     <message>
-        <source>Noise model of the gyro: simulated on the bench, and used by the planner.</source>
-        <translation>Rauschmodell des Gyros: auf dem Prüfstand simuliert und vom Planer verwendet.</translation>
+        <source>Noise model of the gyro: simulated on the bench, used by the planner, and recorded with the session, whose estimates weigh the dwells by it.</source>
+        <translation>Rauschmodell des Gyros: auf dem Prüfstand simuliert, vom Planer verwendet und mit der Sitzung gespeichert, deren Schätzungen die Messpositionen danach gewichten.</translation>
+    </message>
+    <message>
+        <source>Sensor file…</source>
+        <translation>Sensordatei…</translation>
+    </message>
+    <message>
+        <source>Gyro sensor file</source>
+        <translation>Gyro-Sensordatei</translation>
+    </message>
+    <message>
+        <source>Sensor or Allan JSON (*.json);;All files (*)</source>
+        <translation>Sensor- oder Allan-JSON (*.json);;Alle Dateien (*)</translation>
     </message>
     <message>
         <source>Gyro noise model:</source>
@@ -943,7 +955,7 @@ Nordsuche mit einem MEMS-Gyroskop auf einem Drehtisch.</translation>
         <translation>Sitzungen aufzeichnen nach</translation>
     </message>
     <message>
-        <source>Positions: "%1" is not a number (write angles in degrees, separated by commas).</source>
+        <source>Positions: &quot;%1&quot; is not a number (write angles in degrees, separated by commas).</source>
         <translation>Positionen: „%1“ ist keine Zahl (Winkel in Grad, durch Kommas getrennt, angeben).</translation>
     </message>
     <message>

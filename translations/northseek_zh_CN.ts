@@ -621,8 +621,20 @@ North finding with a MEMS gyroscope on a turntable.</source>
         <translation>在伪终端上模拟的转台和陀螺，使用真实协议通信。</translation>
     </message>
     <message>
-        <source>Noise model of the gyro: simulated on the bench, and used by the planner.</source>
-        <translation>陀螺噪声模型：用于试验台仿真和规划器。</translation>
+        <source>Noise model of the gyro: simulated on the bench, used by the planner, and recorded with the session, whose estimates weigh the dwells by it.</source>
+        <translation>陀螺噪声模型：用于试验台仿真和规划器，并随会话记录，会话的估计据此对各驻留位置加权。</translation>
+    </message>
+    <message>
+        <source>Sensor file…</source>
+        <translation>传感器文件…</translation>
+    </message>
+    <message>
+        <source>Gyro sensor file</source>
+        <translation>陀螺传感器文件</translation>
+    </message>
+    <message>
+        <source>Sensor or Allan JSON (*.json);;All files (*)</source>
+        <translation>传感器或 Allan JSON (*.json);;所有文件 (*)</translation>
     </message>
     <message>
         <source>Gyro noise model:</source>
@@ -943,7 +955,7 @@ North finding with a MEMS gyroscope on a turntable.</source>
         <translation>将会话记录到</translation>
     </message>
     <message>
-        <source>Positions: "%1" is not a number (write angles in degrees, separated by commas).</source>
+        <source>Positions: &quot;%1&quot; is not a number (write angles in degrees, separated by commas).</source>
         <translation>位置：“%1”不是数字（请以度为单位填写角度，用逗号分隔）。</translation>
     </message>
     <message>

@@ -1,13 +1,16 @@
 #include "core/math/units.h"
 #include "widgets/compass/compass_dial.h"
+#include "widgets/panels/device_panel.h"
 #include "widgets/plots/allan_plot.h"
 #include "widgets/plots/heading_convergence_plot.h"
 #include "widgets/plots/minmax_pyramid.h"
 #include "widgets/plots/rate_angle_plot.h"
 #include "widgets/plots/rate_time_plot.h"
 
+#include <QFile>
 #include <QPainter>
 #include <QPdfWriter>
+#include <QSettings>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -248,6 +251,48 @@ private slots:
                      withMeans.second - withMeans.first < 3.0 * aDegH,
                  qPrintable(QString("%1 .. %2 deg/h").arg(withMeans.first).arg(withMeans.second)));
         keep(noisy.toImage(QSize(700, 500)), "rate_angle_noisy");
+    }
+
+    // The gyro's sensor can be a file: an `allan --json` result of this gyro's own static run. It is what the
+    // run records and what the planner uses; a file that does not load leaves the choice as it was; settings
+    // keep it.
+    void devicePanelTakesASensorFile() {
+        QTemporaryDir tmp;
+        const QString allan = tmp.filePath("my-gyro-allan.json");
+        QFile f(allan);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(R"({"deviation": "oadev", "noise": {"quantization_deg": 0, "arw_deg_per_sqrt_h": 0.31,
+                   "bias_instability_deg_per_h": 1.7, "rrw_deg_per_h_per_sqrt_h": 0, "rate_ramp_deg_per_h2": 0}})");
+        f.close();
+        const QString broken = tmp.filePath("broken.json");
+        QFile b(broken);
+        QVERIFY(b.open(QIODevice::WriteOnly));
+        b.write("{not json");
+        b.close();
+
+        DevicePanel panel;
+        QCOMPARE(panel.sensorName(), QStringLiteral("scc1300"));
+        QString error;
+        QVERIFY(!panel.addSensorFile(broken, &error));
+        QVERIFY2(!error.isEmpty() && !error.contains('\n'), qPrintable(error));
+        QCOMPARE(panel.sensorName(), QStringLiteral("scc1300")); // unchanged
+        QVERIFY2(panel.addSensorFile(allan, &error), qPrintable(error));
+        QCOMPARE(panel.sensorName(), allan);
+        QCOMPARE(panel.sensorNoise().arw_deg_per_sqrt_h, 0.31);
+        QCOMPARE(panel.sensorNoise().bias_instability_deg_per_h, 1.7);
+        QCOMPARE(panel.simulatedSettings().sensor, allan);
+
+        QSettings settings(tmp.filePath("settings.ini"), QSettings::IniFormat);
+        panel.saveSettings(settings);
+        DevicePanel again;
+        again.loadSettings(settings);
+        QCOMPARE(again.sensorName(), allan);
+        QCOMPARE(again.sensorNoise().arw_deg_per_sqrt_h, 0.31);
+        // A remembered file that has gone: the preset stays, nothing breaks.
+        QVERIFY(QFile::remove(allan));
+        DevicePanel gone;
+        gone.loadSettings(settings);
+        QCOMPARE(gone.sensorName(), QStringLiteral("scc1300"));
     }
 
     void allanPlotShowsModelAndTerms() {

@@ -1,15 +1,19 @@
 #include "widgets/panels/device_panel.h"
 
 #include "core/io/devices.h"
+#include "core/io/emulators/simulated_bench.h"
 #include "core/math/noise/sensor_spec.h"
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFileInfo>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
+#include <QMessageBox>
 #include <QRadioButton>
 #include <QSettings>
 #include <QSpinBox>
@@ -19,6 +23,9 @@
 namespace northseek::widgets {
 
 namespace {
+// Item data of the sensor list's last entry, which opens a file instead of naming a sensor.
+const QString kChooseFile = QStringLiteral("northseek:choose-sensor-file");
+
 QComboBox* protocolBox(const QStringList& protocols, QWidget* parent) {
     auto* c = new QComboBox(parent);
     c->addItems(protocols);
@@ -81,7 +88,11 @@ DevicePanel::DevicePanel(QWidget* parent) : QWidget(parent) {
     sensor_ = new QComboBox(this);
     for (const std::string& n : sensorPresetNames())
         sensor_->addItem(QString::fromStdString(n));
-    sensor_->setToolTip(tr("Noise model of the gyro: simulated on the bench, and used by the planner."));
+    // The last entry opens a file: a sensor JSON, or the `allan --json` output of this gyro's static run.
+    sensor_->addItem(tr("Sensor file…"), kChooseFile);
+    sensor_->setToolTip(
+        tr("Noise model of the gyro: simulated on the bench, used by the planner, and recorded "
+           "with the session, whose estimates weigh the dwells by it."));
     sensorRow->addRow(tr("Gyro noise model:"), sensor_);
     layout->addLayout(sensorRow);
 
@@ -164,6 +175,18 @@ DevicePanel::DevicePanel(QWidget* parent) : QWidget(parent) {
         emit changed();
     });
     connect(sensor_, &QComboBox::currentTextChanged, this, &DevicePanel::changed);
+    connect(sensor_, QOverload<int>::of(&QComboBox::activated), this, [this](int index) {
+        if (sensor_->itemData(index).toString() != kChooseFile) {
+            lastSensor_ = index;
+            return;
+        }
+        sensor_->setCurrentIndex(lastSensor_); // until a file has loaded
+        const QString path = QFileDialog::getOpenFileName(this, tr("Gyro sensor file"), QString(),
+                                                          tr("Sensor or Allan JSON (*.json);;All files (*)"));
+        QString error;
+        if (!path.isEmpty() && !addSensorFile(path, &error))
+            QMessageBox::warning(this, tr("Gyro sensor file"), error);
+    });
     for (QComboBox* c : {tablePort_, gyroPort_})
         connect(c, &QComboBox::currentTextChanged, this, &DevicePanel::changed);
     refreshPorts();
@@ -235,16 +258,34 @@ experiment::SimulatedBenchSettings DevicePanel::simulatedSettings() const {
 }
 
 QString DevicePanel::sensorName() const {
-    return sensor_->currentText();
+    const QString file = sensor_->currentData().toString();
+    return file.isEmpty() || file == kChooseFile ? sensor_->currentText() : file;
+}
+
+bool DevicePanel::addSensorFile(const QString& path, QString* error) {
+    const QString absolute = QFileInfo(path).absoluteFilePath();
+    if (!emulators::resolveSensor(absolute, error))
+        return false;
+    int index = sensor_->findData(absolute);
+    if (index < 0) {
+        index = sensor_->count() - 1; // before "Sensor file…"
+        sensor_->insertItem(index, QFileInfo(absolute).fileName(), absolute);
+        sensor_->setItemData(index, absolute, Qt::ToolTipRole);
+    }
+    sensor_->setCurrentIndex(index);
+    lastSensor_ = index;
+    return true;
 }
 
 NoiseModel DevicePanel::sensorNoise() const {
-    const auto spec = sensorPreset(sensorName().toStdString());
+    QString ignored;
+    const auto spec = emulators::resolveSensor(sensorName(), &ignored);
     return spec ? spec->noise : NoiseModel{};
 }
 
 double DevicePanel::sensorRateHz() const {
-    const auto spec = sensorPreset(sensorName().toStdString());
+    QString ignored;
+    const auto spec = emulators::resolveSensor(sensorName(), &ignored);
     return spec ? spec->rate_hz : 0.0;
 }
 
@@ -333,7 +374,10 @@ void DevicePanel::loadSettings(QSettings& s) {
             c->setCurrentIndex(i);
     };
     setSimulated(s.value(QStringLiteral("simulated"), true).toBool());
-    pick(sensor_, QStringLiteral("sensor"));
+    const QString sensor = s.value(QStringLiteral("sensor")).toString();
+    QString ignored;
+    if (QFileInfo(sensor).isAbsolute() ? !addSensorFile(sensor, &ignored) : true)
+        pick(sensor_, QStringLiteral("sensor")); // a preset, or a file that is gone: the preset stays
     pick(simTableProto_, QStringLiteral("sim/turntableProtocol"));
     pick(simGyroProto_, QStringLiteral("sim/gyroProtocol"));
     simHeading_->setValue(s.value(QStringLiteral("sim/heading"), simHeading_->value()).toDouble());

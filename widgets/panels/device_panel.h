@@ -32,7 +32,11 @@ public:
     double accel() const;
 
     // The sensor preset used for simulation and for the planner's prediction ("scc1300", "adis16495", "fog").
+    // The gyro's sensor: a preset id, or the path of a sensor JSON (or `allan --json` output) loaded with
+    // addSensorFile or the list's "Sensor file…" entry. What the experiment records and resolves.
     QString sensorName() const;
+    // Adds a sensor file to the list and selects it; false and *error (one line) when it does not load.
+    bool addSensorFile(const QString& path, QString* error);
     NoiseModel sensorNoise() const;
     double sensorRateHz() const;
 
@@ -61,6 +65,7 @@ private:
     QRadioButton *simRadio_ = nullptr, *hwRadio_ = nullptr;
     QGroupBox *simBox_ = nullptr, *tableBox_ = nullptr, *gyroBox_ = nullptr, *statusBox_ = nullptr;
     QComboBox *simTableProto_ = nullptr, *simGyroProto_ = nullptr, *sensor_ = nullptr;
+    int lastSensor_ = 0; // the sensor entry to return to when "Sensor file…" is cancelled or fails
     QDoubleSpinBox *simHeading_ = nullptr, *simAccel_ = nullptr;
     QSpinBox* simSeed_ = nullptr;
     QComboBox *tableProto_ = nullptr, *tablePort_ = nullptr, *gyroProto_ = nullptr, *gyroPort_ = nullptr;
