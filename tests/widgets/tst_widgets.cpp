@@ -256,6 +256,22 @@ private slots:
     // The gyro's sensor can be a file: an `allan --json` result of this gyro's own static run. It is what the
     // run records and what the planner uses; a file that does not load leaves the choice as it was; settings
     // keep it.
+    // Before any data the legends are empty; an empty legend once capped its layout column and the axes were
+    // drawn in a 130-px corner of the dock. The axes must span the plot: the right half has axis pixels.
+    void emptyPlotsUseTheirWidth() {
+        const PlotColors c = plotColors(false);
+        auto axisPixelsInRightHalf = [&](PlotWidget& plot) {
+            plot.setColorScheme(PlotScheme::Light);
+            const QImage img = plot.toImage(QSize(700, 400));
+            return countColour(img.copy(QRect(420, 0, 280, 400)), c.foreground, 40);
+        };
+        RateAnglePlot rateAngle;
+        AllanPlot allan;
+        const int a = axisPixelsInRightHalf(rateAngle), b = axisPixelsInRightHalf(allan);
+        QVERIFY2(a > 150, qPrintable(QString::number(a)));
+        QVERIFY2(b > 150, qPrintable(QString::number(b)));
+    }
+
     void devicePanelTakesASensorFile() {
         QTemporaryDir tmp;
         const QString allan = tmp.filePath("my-gyro-allan.json");

@@ -123,6 +123,11 @@ void PlotWidget::fitLegend(int widthPx) {
     QCPLegend* legend = plot_->legend;
     if (!legend || !legend->visible())
         return;
+    // The legend shares its layout column with the axes, and an empty legend's size hint is its margins: that
+    // capped the column, and a plot with no data yet drew its axes in a 130-px corner of the dock. A maximum
+    // width far beyond any screen never caps (QWIDGETSIZE_MAX itself, or anything near it once QCustomPlot
+    // adds the margins, would mean "use the hint" again).
+    legend->setMaximumSize(1 << 20, QWIDGETSIZE_MAX);
     int widest = 60;
     for (int i = 0; i < legend->itemCount(); ++i)
         if (QCPAbstractLegendItem* item = legend->item(i))
