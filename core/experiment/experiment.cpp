@@ -401,6 +401,17 @@ bool Experiment::start(QString* error) {
     });
 
     seq->start();
+    // Known limit, said where the operator reads: during a rotation the table angle is modelled from the
+    // first gyro sample after the rotate command, so host latency (times the speed-up) and the spin-up lag
+    // shift it, and with it the heading, by a constant the sigma does not contain. Measured: -7.5 deg at 20x,
+    // -75 at 400x.
+    if (c.simulated && c.plan.scheme == Scheme::Continuous && c.sim.accel > 5.0)
+        seq->note(
+            QStringLiteral("info"),
+            QStringLiteral("warning: continuous rotation at %1x: the table angle is modelled from host "
+                           "timing, which a speed-up magnifies; expect a heading bias of degrees that the "
+                           "sigma does not include (run continuous plans at 5x or less)")
+                .arg(c.sim.accel));
     table->open();
     gyro->start();
     return true;

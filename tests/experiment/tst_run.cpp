@@ -319,6 +319,27 @@ private slots:
         QVERIFY(!QFileInfo::exists(tmp.filePath("bad/samples.csv")));
     }
 
+    // A continuous rotation on a sped-up simulator has a known angle-model bias (see experiment.cpp): the run
+    // says so in its event log; at 5x or less it does not.
+    void fastContinuousRunWarnsOfItsBias() {
+        QTemporaryDir tmp;
+        const QString plan = writePlan(tmp, "c.json",
+                                       QJsonObject{{"name", "short rotation"},
+                                                   {"scheme", "continuous"},
+                                                   {"positions_deg", QJsonArray{0}},
+                                                   {"rate_dps", 36},
+                                                   {"revolutions", 2},
+                                                   {"settle_s", 1}});
+        for (const char* accel : {"400", "5"}) {
+            const QString dir = tmp.filePath(QStringLiteral("c%1").arg(accel));
+            const Result r = cli({"run", "--plan", plan, "--sim", "--accel", accel, "--latitude", "29.5",
+                                  "--session-dir", dir, "--json"});
+            QVERIFY2(r.exitCode == 0, r.err.constData());
+            const bool warned = hasEvent(events(dir), "info", "warning: continuous rotation at");
+            QCOMPARE(warned, QByteArray(accel) == "400");
+        }
+    }
+
     // SIGINT stops the run cleanly: the table stops, the session is closed as "aborted" and kept.
     void sigintKeepsTheSession() {
         QTemporaryDir tmp;
