@@ -1,4 +1,5 @@
 #include "core/experiment/sequencer.h"
+#include "core/math/angles.h"
 
 #include <QDateTime>
 
@@ -12,13 +13,6 @@ namespace northseek::experiment {
 
 namespace {
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-
-double wrap360(double deg) {
-    double w = std::fmod(deg, 360.0);
-    if (w < 0.0)
-        w += 360.0;
-    return w;
-}
 
 // A phase of length L seconds holds round(L / dt) samples at interval dt, each standing for the dt before the
 // next: it is complete with the sample at t once t - t0 + dt reaches L (half a sample of tolerance). dt is
@@ -286,7 +280,7 @@ void Sequencer::markAndRoute(Sample& s) {
     s.phase = Phase::Unknown;
     s.table_deg = m_tableDeg;
     if (m_rotating)
-        s.table_deg = wrap360(m_rotateStartDeg + m_plan.rate_dps * (s.t_s - m_rotateStartT));
+        s.table_deg = angles::wrap360(m_rotateStartDeg + m_plan.rate_dps * (s.t_s - m_rotateStartT));
     const double inPhase = s.t_s - m_phaseStartT;
 
     // Mark first, hand the sample to the output, then act on it: a transition's events follow the sample

@@ -1,4 +1,5 @@
 #include "widgets/compass/compass_dial.h"
+#include "core/math/angles.h"
 
 #include <QEvent>
 #include <QPainter>
@@ -11,12 +12,6 @@ namespace northseek::widgets {
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;
-double wrap360(double deg) {
-    double w = std::fmod(deg, 360.0);
-    if (w < 0)
-        w += 360.0;
-    return w;
-}
 // Point at azimuth `deg` (clockwise from north = up) and radius r around c.
 QPointF polar(const QPointF& c, double r, double deg) {
     const double a = deg * kPi / 180.0;
@@ -51,14 +46,14 @@ void CompassDial::setEstimate(const HeadingEstimate& e) {
     method_ = QString::fromStdString(e.method);
     error_ = valid_ ? QString() : QString::fromStdString(e.error);
     if (valid_) {
-        heading_ = wrap360(e.heading_deg);
+        heading_ = angles::wrap360(e.heading_deg);
         sigma_ = std::max(0.0, e.sigma_deg);
-        lo_ = wrap360(e.ci95_low_deg);
-        hi_ = wrap360(e.ci95_high_deg);
+        lo_ = angles::wrap360(e.ci95_low_deg);
+        hi_ = angles::wrap360(e.ci95_high_deg);
         if (!std::isfinite(e.ci95_low_deg) || !std::isfinite(e.ci95_high_deg) ||
             (e.ci95_low_deg == 0.0 && e.ci95_high_deg == 0.0)) {
-            lo_ = wrap360(heading_ - 1.959964 * sigma_);
-            hi_ = wrap360(heading_ + 1.959964 * sigma_);
+            lo_ = angles::wrap360(heading_ - 1.959964 * sigma_);
+            hi_ = angles::wrap360(heading_ + 1.959964 * sigma_);
         }
     }
     update();
@@ -144,7 +139,7 @@ void CompassDial::renderTo(QPainter& p, const QRectF& target) const {
         w1.setAlpha(110);
         p.setPen(Qt::NoPen);
         p.setBrush(w95);
-        double span95 = wrap360(hi_ - lo_);
+        double span95 = angles::wrap360(hi_ - lo_);
         if (sigma_ * 1.959964 >= 180.0)
             span95 = 360.0;
         drawWedge(p, inner, lo_, span95);

@@ -1,4 +1,5 @@
 #include "widgets/plots/heading_convergence_plot.h"
+#include "core/math/angles.h"
 #include "widgets/plots/plot_internal.h"
 
 #include <algorithm>
@@ -9,12 +10,6 @@ namespace northseek::widgets {
 
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-double wrap180(double deg) {
-    double w = std::fmod(deg + 180.0, 360.0);
-    if (w < 0)
-        w += 360.0;
-    return w - 180.0;
-}
 } // namespace
 
 struct HeadingConvergencePlot::Impl {
@@ -114,8 +109,8 @@ void HeadingConvergencePlot::appendEstimate(double elapsedS, const HeadingEstima
         return;
     if (!d.t.empty() && elapsedS < d.t.back())
         return;
-    const double h =
-        d.heading.empty() ? e.heading_deg : d.heading.back() + wrap180(e.heading_deg - d.heading.back());
+    const double h = d.heading.empty() ? e.heading_deg
+                                       : d.heading.back() + angles::wrap180(e.heading_deg - d.heading.back());
     d.t.push_back(elapsedS);
     d.heading.push_back(h);
     d.sig.push_back(std::max(0.0, e.sigma_deg));
@@ -198,7 +193,7 @@ void HeadingConvergencePlot::rebuild() {
     if (truth) {
         double tr = d.trueHeading;
         if (n)
-            tr = d.heading.back() + wrap180(d.trueHeading - d.heading.back());
+            tr = d.heading.back() + angles::wrap180(d.trueHeading - d.heading.back());
         d.truth->setData(QVector<double>{t0, t1}, QVector<double>{tr, tr}, true);
         d.truth->addToLegend();
         ylo = std::min(ylo, tr);

@@ -1,4 +1,5 @@
 #include "widgets/plots/rate_angle_plot.h"
+#include "core/math/angles.h"
 #include "widgets/plots/plot_internal.h"
 
 #include "core/math/units.h"
@@ -11,12 +12,6 @@
 namespace northseek::widgets {
 
 namespace {
-double wrap360(double deg) {
-    double w = std::fmod(deg, 360.0);
-    if (w < 0)
-        w += 360.0;
-    return w;
-}
 constexpr double kZ95 = 1.959964; // two-sided 95 % normal quantile
 } // namespace
 
@@ -172,7 +167,7 @@ void RateAnglePlot::appendRawSamples(const Sample* s, std::size_t n) {
             continue;
         if (d.rawSeen++ % d.stride != 0)
             continue;
-        d.rawPts.emplace_back(wrap360(s[i].table_deg), s[i].rate_dps);
+        d.rawPts.emplace_back(angles::wrap360(s[i].table_deg), s[i].rate_dps);
         if (d.rawPts.size() >= maxRawPoints) {
             // Keep every other point: the same as having sampled with twice the stride from the start.
             std::size_t w = 0;
@@ -225,7 +220,7 @@ void RateAnglePlot::rebuild() {
 
     std::vector<PositionMean> pos = d.positions;
     for (PositionMean& m : pos)
-        m.table_deg = wrap360(m.table_deg);
+        m.table_deg = angles::wrap360(m.table_deg);
     std::stable_sort(pos.begin(), pos.end(),
                      [](const PositionMean& a, const PositionMean& b) { return a.table_deg < b.table_deg; });
     QVector<double> key, val, err, rval;

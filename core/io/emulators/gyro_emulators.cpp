@@ -1,6 +1,7 @@
 #include "core/io/emulators/gyro_emulators.h"
 #include "core/io/codecs/checksums.h"
 #include "core/io/codecs/decode.h"
+#include "core/math/angles.h"
 #include "core/math/units.h"
 
 #include <QList>
@@ -24,13 +25,6 @@ QByteArray signedFixed(double v, int width, int decimals) {
     if (digits.size() < width - 1)
         digits.prepend(QByteArray(width - 1 - digits.size(), '0'));
     return (negative ? '-' : '+') + digits;
-}
-
-double wrap180(double deg) {
-    double w = std::fmod(deg + 180.0, 360.0);
-    if (w < 0.0)
-        w += 360.0;
-    return w - 180.0;
 }
 
 } // namespace
@@ -240,7 +234,8 @@ QByteArray VectorNavEmulator::sampleLine(const GyroSampleContext& s) {
             "," + signedFixed(gx, 9, 6) + "," + signedFixed(gy, 9, 6) + "," + signedFixed(gz, 9, 6) + "," +
             signedFixed(s.temperature_c, 5, 1) + "," + signedFixed(101.325, 7, 3);
     } else {
-        const double v[12] = {wrap180(s.azimuth_deg), 0.0, 0.0, mx, my, bz, 0.0, 0.0, -9.80665, gx, gy, gz};
+        const double v[12] = {
+            angles::wrap180(s.azimuth_deg), 0.0, 0.0, mx, my, bz, 0.0, 0.0, -9.80665, gx, gy, gz};
         return ymrLine(v);
     }
     return frame(b);
