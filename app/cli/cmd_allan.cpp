@@ -22,23 +22,12 @@ namespace {
 
 const QString command = QStringLiteral("allan");
 
-QJsonValue num(double v) {
-    return std::isfinite(v) ? QJsonValue(v) : QJsonValue(QJsonValue::Null);
-}
-
-QJsonArray array(const std::vector<double>& v) {
-    QJsonArray a;
-    for (double x : v)
-        a.append(num(x));
-    return a;
-}
-
 QJsonValue readout(const allan::SlopeReadout& r) {
     if (!r.valid)
         return QJsonValue(QJsonValue::Null);
     QJsonObject o;
-    o.insert(QStringLiteral("value"), num(r.value));
-    o.insert(QStringLiteral("tau_s"), num(r.tau_s));
+    o.insert(QStringLiteral("value"), recording::jsonNumber(r.value));
+    o.insert(QStringLiteral("tau_s"), recording::jsonNumber(r.tau_s));
     return o;
 }
 
@@ -170,13 +159,13 @@ int runAllan(const QStringList& args) {
         o.insert(QStringLiteral("file"), QString::fromStdString(log.path));
         o.insert(QStringLiteral("deviation"), QString::fromLatin1(allan::deviationName(*kind).data()));
         o.insert(QStringLiteral("samples"), static_cast<double>(rates.size()));
-        o.insert(QStringLiteral("tau0_s"), num(log.tau0_s));
-        o.insert(QStringLiteral("confidence"), num(level));
-        o.insert(QStringLiteral("tau_s"), array(curve.tau));
-        o.insert(QStringLiteral("dev"), array(curve.dev));
-        o.insert(QStringLiteral("ci_low"), array(curve.ciLow));
-        o.insert(QStringLiteral("ci_high"), array(curve.ciHigh));
-        o.insert(QStringLiteral("edf"), array(curve.edf));
+        o.insert(QStringLiteral("tau0_s"), recording::jsonNumber(log.tau0_s));
+        o.insert(QStringLiteral("confidence"), recording::jsonNumber(level));
+        o.insert(QStringLiteral("tau_s"), recording::jsonArray(curve.tau));
+        o.insert(QStringLiteral("dev"), recording::jsonArray(curve.dev));
+        o.insert(QStringLiteral("ci_low"), recording::jsonArray(curve.ciLow));
+        o.insert(QStringLiteral("ci_high"), recording::jsonArray(curve.ciHigh));
+        o.insert(QStringLiteral("edf"), recording::jsonArray(curve.edf));
         QJsonArray alpha;
         for (auto t : curve.noiseType)
             alpha.append(allan::alphaOf(t));
@@ -193,7 +182,7 @@ int runAllan(const QStringList& args) {
         f.insert(QStringLiteral("message"), QString::fromStdString(fit.message));
         f.insert(QStringLiteral("fitted_on"),
                  QString::fromLatin1(allan::deviationName(fitCurve.kind).data()));
-        f.insert(QStringLiteral("chi2_per_dof"), num(fit.chi2PerDof));
+        f.insert(QStringLiteral("chi2_per_dof"), recording::jsonNumber(fit.chi2PerDof));
         // Terms the non-negative fit kept; for the others "noise" is 0 and "noise_sigma" a 1-sigma upper
         // limit.
         QJsonObject active;
@@ -202,8 +191,8 @@ int runAllan(const QStringList& args) {
         for (int n = 0; n < allan::termCount; ++n)
             active.insert(QLatin1String(keys[n]), fit.active[static_cast<std::size_t>(n)]);
         f.insert(QStringLiteral("active"), active);
-        f.insert(QStringLiteral("tau_s"), array(fit.tau));
-        f.insert(QStringLiteral("dev"), array(fit.fittedDev));
+        f.insert(QStringLiteral("tau_s"), recording::jsonArray(fit.tau));
+        f.insert(QStringLiteral("dev"), recording::jsonArray(fit.fittedDev));
         QJsonObject readouts;
         readouts.insert(QStringLiteral("quantization_deg"), readout(fit.readQ));
         readouts.insert(QStringLiteral("arw_deg_per_sqrt_h"), readout(fit.readN));

@@ -21,10 +21,6 @@ namespace {
 const QString command = QStringLiteral("plan");
 using namespace northfinding;
 
-QJsonValue num(double v) {
-    return std::isfinite(v) ? QJsonValue(v) : QJsonValue(QJsonValue::Null);
-}
-
 QJsonObject parametersJson(const PlanPrediction& p) {
     QJsonObject o;
     o.insert(QStringLiteral("description"), QString::fromStdString(p.description));
@@ -174,7 +170,7 @@ int runPlan(const QStringList& args) {
         QJsonObject o;
         o.insert(QStringLiteral("latitude_deg"), req.latitude_deg);
         o.insert(QStringLiteral("time_s"), req.time_s);
-        o.insert(QStringLiteral("target_deg"), num(req.target_deg));
+        o.insert(QStringLiteral("target_deg"), recording::jsonNumber(req.target_deg));
         o.insert(QStringLiteral("noise"), recording::noiseModelToJson(req.noise));
         QJsonArray schemes;
         for (const auto& p : r.schemes) {
@@ -182,8 +178,8 @@ int runPlan(const QStringList& args) {
             s.insert(QStringLiteral("scheme"), QString::fromStdString(p.name));
             s.insert(QStringLiteral("parameters"), parametersJson(p));
             s.insert(QStringLiteral("method"), QString::fromStdString(p.method));
-            s.insert(QStringLiteral("sigma_deg_at_time"), num(p.sigma_deg_at_time));
-            s.insert(QStringLiteral("time_to_target_s"), num(p.time_to_target_s));
+            s.insert(QStringLiteral("sigma_deg_at_time"), recording::jsonNumber(p.sigma_deg_at_time));
+            s.insert(QStringLiteral("time_to_target_s"), recording::jsonNumber(p.time_to_target_s));
             QJsonArray t, sg;
             for (size_t i = 0; i < p.time_s.size(); ++i) {
                 t.append(p.time_s[i]);

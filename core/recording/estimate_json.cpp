@@ -6,21 +6,25 @@
 #include <cmath>
 
 namespace northseek::recording {
-namespace {
 
-QJsonValue num(double v) {
+QJsonValue jsonNumber(double v) {
     return std::isfinite(v) ? QJsonValue(v) : QJsonValue(QJsonValue::Null);
 }
 
-} // namespace
+QJsonArray jsonArray(const std::vector<double>& values) {
+    QJsonArray a;
+    for (double x : values)
+        a.append(jsonNumber(x));
+    return a;
+}
 
 QJsonObject noiseModelToJson(const NoiseModel& m) {
     QJsonObject o;
-    o.insert(QStringLiteral("quantization_deg"), num(m.quantization_deg));
-    o.insert(QStringLiteral("arw_deg_per_sqrt_h"), num(m.arw_deg_per_sqrt_h));
-    o.insert(QStringLiteral("bias_instability_deg_per_h"), num(m.bias_instability_deg_per_h));
-    o.insert(QStringLiteral("rrw_deg_per_h_per_sqrt_h"), num(m.rrw_deg_per_h_per_sqrt_h));
-    o.insert(QStringLiteral("rate_ramp_deg_per_h2"), num(m.rate_ramp_deg_per_h2));
+    o.insert(QStringLiteral("quantization_deg"), jsonNumber(m.quantization_deg));
+    o.insert(QStringLiteral("arw_deg_per_sqrt_h"), jsonNumber(m.arw_deg_per_sqrt_h));
+    o.insert(QStringLiteral("bias_instability_deg_per_h"), jsonNumber(m.bias_instability_deg_per_h));
+    o.insert(QStringLiteral("rrw_deg_per_h_per_sqrt_h"), jsonNumber(m.rrw_deg_per_h_per_sqrt_h));
+    o.insert(QStringLiteral("rate_ramp_deg_per_h2"), jsonNumber(m.rate_ramp_deg_per_h2));
     return o;
 }
 
@@ -57,36 +61,37 @@ QJsonObject headingEstimateToJson(const HeadingEstimate& e) {
     if (!e.valid)
         o.insert(QStringLiteral("error"), QString::fromStdString(e.error));
     if (e.valid) {
-        o.insert(QStringLiteral("heading_deg"), num(e.heading_deg));
-        o.insert(QStringLiteral("sigma_deg"), num(e.sigma_deg));
-        o.insert(QStringLiteral("ci95_deg"), QJsonArray{num(e.ci95_low_deg), num(e.ci95_high_deg)});
-        o.insert(QStringLiteral("amplitude_dps"), num(e.amplitude_dps));
-        o.insert(QStringLiteral("amplitude_sigma_dps"), num(e.amplitude_sigma_dps));
-        o.insert(QStringLiteral("latitude_from_amplitude_deg"), num(e.latitude_from_amplitude_deg));
-        o.insert(QStringLiteral("bias_dps"), num(e.bias_dps));
-        o.insert(QStringLiteral("drift_dps_per_h"), num(e.drift_dps_per_h));
+        o.insert(QStringLiteral("heading_deg"), jsonNumber(e.heading_deg));
+        o.insert(QStringLiteral("sigma_deg"), jsonNumber(e.sigma_deg));
+        o.insert(QStringLiteral("ci95_deg"),
+                 QJsonArray{jsonNumber(e.ci95_low_deg), jsonNumber(e.ci95_high_deg)});
+        o.insert(QStringLiteral("amplitude_dps"), jsonNumber(e.amplitude_dps));
+        o.insert(QStringLiteral("amplitude_sigma_dps"), jsonNumber(e.amplitude_sigma_dps));
+        o.insert(QStringLiteral("latitude_from_amplitude_deg"), jsonNumber(e.latitude_from_amplitude_deg));
+        o.insert(QStringLiteral("bias_dps"), jsonNumber(e.bias_dps));
+        o.insert(QStringLiteral("drift_dps_per_h"), jsonNumber(e.drift_dps_per_h));
         o.insert(QStringLiteral("sigma_basis"), QString::fromStdString(e.sigma_basis));
-        o.insert(QStringLiteral("chi2_per_dof"), num(e.chi2_per_dof));
+        o.insert(QStringLiteral("chi2_per_dof"), jsonNumber(e.chi2_per_dof));
         o.insert(QStringLiteral("dof"), e.dof);
-        o.insert(QStringLiteral("total_time_s"), num(e.total_time_s));
+        o.insert(QStringLiteral("total_time_s"), jsonNumber(e.total_time_s));
         if (!e.alternative_headings_deg.empty()) {
             QJsonArray alt;
             for (double a : e.alternative_headings_deg)
-                alt.append(num(a));
+                alt.append(jsonNumber(a));
             o.insert(QStringLiteral("alternative_headings_deg"), alt);
         }
     }
-    o.insert(QStringLiteral("latitude_deg"), num(e.latitude_deg));
+    o.insert(QStringLiteral("latitude_deg"), jsonNumber(e.latitude_deg));
     QJsonArray positions;
     for (const auto& p : e.positions) {
         QJsonObject po;
-        po.insert(QStringLiteral("table_deg"), num(p.table_deg));
-        po.insert(QStringLiteral("mean_rate_dps"), num(p.mean_rate_dps));
+        po.insert(QStringLiteral("table_deg"), jsonNumber(p.table_deg));
+        po.insert(QStringLiteral("mean_rate_dps"), jsonNumber(p.mean_rate_dps));
         po.insert(QStringLiteral("samples"), static_cast<qint64>(p.samples));
-        po.insert(QStringLiteral("sem_dps"), num(p.sem_dps));
-        po.insert(QStringLiteral("t_mid_s"), num(p.t_mid_s));
-        po.insert(QStringLiteral("duration_s"), num(p.duration_s));
-        po.insert(QStringLiteral("residual_dps"), num(p.residual_dps));
+        po.insert(QStringLiteral("sem_dps"), jsonNumber(p.sem_dps));
+        po.insert(QStringLiteral("t_mid_s"), jsonNumber(p.t_mid_s));
+        po.insert(QStringLiteral("duration_s"), jsonNumber(p.duration_s));
+        po.insert(QStringLiteral("residual_dps"), jsonNumber(p.residual_dps));
         if (std::isfinite(p.mean_temp_c))
             po.insert(QStringLiteral("mean_temp_c"), p.mean_temp_c);
         if (p.position >= 0)

@@ -6,12 +6,20 @@
 #include "core/math/noise_model.h"
 #include "core/math/northfinding/heading_estimate.h"
 
+#include <QJsonArray>
 #include <QJsonObject>
+#include <QJsonValue>
 #include <QString>
+
+#include <vector>
 
 namespace northseek::recording {
 
 QJsonObject headingEstimateToJson(const HeadingEstimate& estimate);
+
+// A number as every JSON output here writes it: non-finite (NaN, inf) as null. And a vector of them.
+QJsonValue jsonNumber(double v);
+QJsonArray jsonArray(const std::vector<double>& values);
 
 // The IEEE 952 terms under the keys of `allan --json` "noise" (quantization_deg, arw_deg_per_sqrt_h,
 // bias_instability_deg_per_h, rrw_deg_per_h_per_sqrt_h, rate_ramp_deg_per_h2); non-finite values as null.

@@ -627,23 +627,13 @@ QByteArray buildCsv(const ReportModel& m) {
     return s.toUtf8();
 }
 
-QJsonValue jnum(double v) {
-    return std::isfinite(v) ? QJsonValue(v) : QJsonValue(QJsonValue::Null);
-}
-
 QJsonObject allanJson(const AllanSummary& a) {
     QJsonObject o;
     o.insert(QStringLiteral("deviation"), a.deviation);
-    auto arr = [](const std::vector<double>& v) {
-        QJsonArray out;
-        for (double x : v)
-            out.append(jnum(x));
-        return out;
-    };
-    o.insert(QStringLiteral("tau_s"), arr(a.tau));
-    o.insert(QStringLiteral("dev"), arr(a.dev));
-    o.insert(QStringLiteral("ci_low"), arr(a.ciLow));
-    o.insert(QStringLiteral("ci_high"), arr(a.ciHigh));
+    o.insert(QStringLiteral("tau_s"), recording::jsonArray(a.tau));
+    o.insert(QStringLiteral("dev"), recording::jsonArray(a.dev));
+    o.insert(QStringLiteral("ci_low"), recording::jsonArray(a.ciLow));
+    o.insert(QStringLiteral("ci_high"), recording::jsonArray(a.ciHigh));
     if (a.fitOk) {
         o.insert(QStringLiteral("noise"), recording::noiseModelToJson(a.model));
         o.insert(QStringLiteral("noise_sigma"), recording::noiseModelToJson(a.sigma));
@@ -667,7 +657,7 @@ QByteArray buildJson(const ReportModel& m) {
     }
     top.insert(QStringLiteral("methods"), methods);
     top.insert(QStringLiteral("session_id"), m.sessionId);
-    top.insert(QStringLiteral("latitude_deg"), jnum(m.latitude_deg));
+    top.insert(QStringLiteral("latitude_deg"), recording::jsonNumber(m.latitude_deg));
     if (m.allan.ok || m.isStatic)
         top.insert(QStringLiteral("allan"), allanJson(m.allan));
     return QJsonDocument(top).toJson(QJsonDocument::Indented);
