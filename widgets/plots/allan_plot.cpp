@@ -84,13 +84,7 @@ AllanPlot::AllanPlot(QWidget* parent) : PlotWidget(parent), d_(std::make_unique<
     d.summary->setPadding(QMargins(6, 4, 6, 4));
     d.summary->setVisible(false);
 
-    p->legend->setVisible(true);
-    p->plotLayout()->insertRow(0);
-    p->plotLayout()->addElement(0, 0, p->legend);
-    p->legend->setFillOrder(QCPLegend::foColumnsFirst);
-    p->legend->setWrap(3);
-    p->plotLayout()->setRowStretchFactor(0, 0.001);
-    p->legend->setMargins(QMargins(4, 2, 4, 2));
+    detail::placeLegendAbove(p, 3, QMargins(4, 2, 4, 2));
     retranslate();
     restyle();
     rebuild();

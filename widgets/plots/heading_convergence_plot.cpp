@@ -62,14 +62,8 @@ HeadingConvergencePlot::HeadingConvergencePlot(QWidget* parent)
     d.target = p->addGraph(bx, sy);
     d.sigma = p->addGraph(bx, sy);
 
-    p->legend->setVisible(true);
-    p->plotLayout()->insertRow(0);
-    p->plotLayout()->addElement(0, 0, p->legend);
-    p->legend->setFillOrder(QCPLegend::foColumnsFirst);
-    p->legend->setWrap(3);
-    p->plotLayout()->setRowStretchFactor(0, 0.001);
+    detail::placeLegendAbove(p, 3, QMargins(4, 2, 4, 2));
     p->plotLayout()->setRowStretchFactor(1, 1.3);
-    p->legend->setMargins(QMargins(4, 2, 4, 2));
     retranslate();
     restyle();
     rebuild();

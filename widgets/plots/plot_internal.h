@@ -26,6 +26,9 @@ protected:
 void styleAxis(QCPAxis* axis, const PlotColors& c, const QFont& font);
 void styleAxisRect(QCPAxisRect* rect, const PlotColors& c, const QFont& font);
 void styleLegend(QCPLegend* legend, const PlotColors& c, const QFont& font);
+// Puts the plot's legend in a row of its own above the axes (entries column-first, `wrap` per row; PlotWidget
+// re-wraps them to the width before each replot), shown.
+void placeLegendAbove(QCustomPlot* plot, int wrap, const QMargins& margins);
 QPen pen(const QColor& colour, double width, Qt::PenStyle style = Qt::SolidLine);
 // Copies the vectors into the graph (keys sorted) in one go.
 void setGraphData(QCPGraph* graph, const std::vector<double>& keys, const std::vector<double>& values);

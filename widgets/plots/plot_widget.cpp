@@ -123,11 +123,6 @@ void PlotWidget::fitLegend(int widthPx) {
     QCPLegend* legend = plot_->legend;
     if (!legend || !legend->visible())
         return;
-    // The legend shares its layout column with the axes, and an empty legend's size hint is its margins: that
-    // capped the column, and a plot with no data yet drew its axes in a 130-px corner of the dock. A maximum
-    // width far beyond any screen never caps (QWIDGETSIZE_MAX itself, or anything near it once QCustomPlot
-    // adds the margins, would mean "use the hint" again).
-    legend->setMaximumSize(1 << 20, QWIDGETSIZE_MAX);
     int widest = 60;
     for (int i = 0; i < legend->itemCount(); ++i)
         if (QCPAbstractLegendItem* item = legend->item(i))
@@ -325,6 +320,22 @@ void styleAxis(QCPAxis* axis, const PlotColors& c, const QFont& font) {
 void styleAxisRect(QCPAxisRect* rect, const PlotColors& c, const QFont& font) {
     for (QCPAxis* a : rect->axes())
         styleAxis(a, c, font);
+}
+
+void placeLegendAbove(QCustomPlot* p, int wrap, const QMargins& margins) {
+    p->legend->setVisible(true);
+    p->plotLayout()->insertRow(0);
+    p->plotLayout()->addElement(0, 0, p->legend);
+    p->legend->setFillOrder(QCPLegend::foColumnsFirst);
+    if (wrap > 0)
+        p->legend->setWrap(wrap);
+    p->plotLayout()->setRowStretchFactor(0, 0.001);
+    p->legend->setMargins(margins);
+    // The legend shares its layout column with the axes, and an empty legend's size hint is its margins: that
+    // capped the column, and a plot with no data yet drew its axes in a 130-px corner of the dock. A maximum
+    // width far beyond any screen never caps (QWIDGETSIZE_MAX itself, or anything near it once QCustomPlot
+    // adds the margins, would mean "use the hint" again).
+    p->legend->setMaximumSize(1 << 20, QWIDGETSIZE_MAX);
 }
 
 void styleLegend(QCPLegend* legend, const PlotColors& c, const QFont& font) {

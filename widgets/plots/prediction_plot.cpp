@@ -24,13 +24,7 @@ PredictionPlot::PredictionPlot(QWidget* parent) : PlotWidget(parent), d_(std::ma
     d_->target = p->addGraph();
     d_->end = p->addGraph();
     d_->curve = p->addGraph();
-    p->legend->setVisible(true);
-    p->plotLayout()->insertRow(0);
-    p->plotLayout()->addElement(0, 0, p->legend);
-    p->legend->setFillOrder(QCPLegend::foColumnsFirst);
-    p->legend->setWrap(3);
-    p->plotLayout()->setRowStretchFactor(0, 0.001);
-    p->legend->setMargins(QMargins(3, 1, 3, 1));
+    detail::placeLegendAbove(p, 3, QMargins(3, 1, 3, 1));
     retranslate();
     restyle();
     rebuild();

@@ -74,13 +74,7 @@ RateAnglePlot::RateAnglePlot(QWidget* parent) : PlotWidget(parent), d_(std::make
     d.residErr->removeFromLegend();
     d.raw->removeFromLegend();
 
-    p->legend->setVisible(true);
-    p->plotLayout()->insertRow(0);
-    p->plotLayout()->addElement(0, 0, p->legend);
-    p->legend->setFillOrder(QCPLegend::foColumnsFirst);
-    p->legend->setWrap(3);
-    p->plotLayout()->setRowStretchFactor(0, 0.001);
-    p->legend->setMargins(QMargins(4, 2, 4, 2));
+    detail::placeLegendAbove(p, 3, QMargins(4, 2, 4, 2));
     retranslate();
     restyle();
     rebuild();

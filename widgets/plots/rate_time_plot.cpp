@@ -106,12 +106,7 @@ RateTimePlot::RateTimePlot(QWidget* parent) : PlotWidget(parent), d_(std::make_u
     angleTicker->setScaleStrategy(QCPAxisTickerFixed::ssMultiples);
     p->yAxis2->setTicker(angleTicker);
 
-    p->legend->setVisible(true);
-    p->plotLayout()->insertRow(0);
-    p->plotLayout()->addElement(0, 0, p->legend);
-    p->legend->setFillOrder(QCPLegend::foColumnsFirst);
-    p->plotLayout()->setRowStretchFactor(0, 0.001);
-    p->legend->setMargins(QMargins(4, 2, 4, 2));
+    detail::placeLegendAbove(p, 0, QMargins(4, 2, 4, 2));
 
     p->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
     rect->setRangeDrag(Qt::Horizontal);
