@@ -9,6 +9,7 @@
 #include "core/io/emulators/simulated_bench.h"
 #include "core/math/northfinding/estimators.h"
 #include "core/recording/estimate_json.h"
+#include "core/recording/session_reader.h"
 #include "core/recording/session_writer.h"
 #include "core/version.h"
 
@@ -112,11 +113,10 @@ int runSimulate(const QStringList& args) {
     std::optional<NoiseModel> noise;
     if (!toCsv) {
         session.insert(QStringLiteral("sensor"),
-                       QJsonObject{{"name", QString::fromStdString(sensor->name)},
-                                   {"spec", parser.value("sensor")},
-                                   {"noise", recording::noiseModelToJson(sensor->noise)}});
-        if (sensor->noise.arw_deg_per_sqrt_h > 0.0)
-            noise = sensor->noise;
+                       recording::sensorJson(QString::fromStdString(sensor->name), parser.value("sensor"),
+                                             sensor->noise));
+        if (const auto recorded = recording::recordedSensor(session)) // the model as analyze will read it
+            noise = recorded->noise;
     }
     const std::vector<std::pair<QString, QString>> meta{
         {QStringLiteral("latitude_deg"), QString::number(latitude, 'g', QLocale::FloatingPointShortest)},

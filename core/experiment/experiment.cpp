@@ -198,11 +198,7 @@ bool Experiment::start(QString* error) {
         const std::optional<SensorSpec> sensor = emulators::resolveSensor(spec, &e);
         if (!sensor)
             return failWith(QStringLiteral("sensor: %1").arg(e));
-        sensorJson = QJsonObject{{"name", QString::fromStdString(sensor->name)},
-                                 {"spec", spec},
-                                 {"noise", recording::noiseModelToJson(sensor->noise)}};
-        if (sensor->noise.arw_deg_per_sqrt_h > 0.0)
-            d->sensorNoise = sensor->noise;
+        sensorJson = recording::sensorJson(QString::fromStdString(sensor->name), spec, sensor->noise);
     }
     QString e;
     d->table = io::makeTurntable(dev.turntableProtocol, dev.turntablePort, dev.turntable, &e);
@@ -227,8 +223,11 @@ bool Experiment::start(QString* error) {
                              {"notes", c.notes},
                              {"plan", planToJson(c.plan)},
                              {"devices", devicesJson}};
-    if (!sensorJson.isEmpty())
+    if (!sensorJson.isEmpty()) {
         d->session.insert(QStringLiteral("sensor"), sensorJson);
+        if (const auto recorded = recording::recordedSensor(d->session)) // the model as analyze will read it
+            d->sensorNoise = recorded->noise;
+    }
     const QString dir =
         !c.sessionDir.isEmpty()
             ? c.sessionDir

@@ -1,4 +1,5 @@
 #include "core/recording/session_writer.h"
+#include "core/recording/estimate_json.h"
 
 #include <QDateTime>
 #include <QDir>
@@ -74,6 +75,10 @@ bool saveJson(const QString& path, const QJsonObject& json, QString* error) {
 }
 
 } // namespace
+
+QJsonObject sensorJson(const QString& name, const QString& spec, const NoiseModel& noise) {
+    return QJsonObject{{"name", name}, {"spec", spec}, {"noise", noiseModelToJson(noise)}};
+}
 
 void appendSampleRow(QByteArray& out, const Sample& s) {
     appendDouble(out, s.t_s);

@@ -5,6 +5,7 @@
 // second and every complete row stays readable. Numbers are written in their shortest round-trip form:
 // reading the file back gives bit-identical doubles, so re-analysis equals the live analysis.
 #include "core/experiment/event.h"
+#include "core/math/noise_model.h"
 #include "core/math/sample.h"
 
 #include <QJsonObject>
@@ -27,6 +28,10 @@ inline constexpr const char* kEventsHeader = "t_s,host_time,kind,position,messag
 
 // One samples.csv row without the newline: NaN table/temperature are empty fields, position -1 is empty.
 void appendSampleRow(QByteArray& out, const Sample& s);
+
+// session.json "sensor" (read back by recordedSensor, session_reader.h): the gyro's name, the preset id or
+// file it was given as, and its noise model.
+QJsonObject sensorJson(const QString& name, const QString& spec, const NoiseModel& noise);
 // One events.csv row without the newline (message quoted as CSV needs).
 void appendEventRow(QByteArray& out, const experiment::Event& e);
 
