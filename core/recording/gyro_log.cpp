@@ -330,26 +330,6 @@ struct TimeStats {
     bool firstSampled = false; // the chunk's first row is a sampled i: its interval spans two chunks
 };
 
-// Large buffers: ask for transparent huge pages so that first touch costs ~70 faults instead of ~35,000 for
-// the 140 MB Sample array of a 7-hour log (a third of the parse time otherwise). A hint only; harmless where
-// absent.
-// The whole 4 kB pages of the buffer are advised, not just its aligned 2 MB stretches: the kernel maps a
-// large allocation 2 MB-aligned and malloc's header sits in its first page, so the first 2 MB get a huge page
-// too.
-void adviseHugePages(void* p, std::size_t bytes) {
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-    constexpr std::uintptr_t page = 4096;
-    if (bytes < (std::size_t(2) << 20))
-        return;
-    const std::uintptr_t b = reinterpret_cast<std::uintptr_t>(p) & ~(page - 1);
-    const std::uintptr_t e = (reinterpret_cast<std::uintptr_t>(p) + bytes + page - 1) & ~(page - 1);
-    madvise(reinterpret_cast<void*>(b), e - b, MADV_HUGEPAGE);
-#else
-    (void)p;
-    (void)bytes;
-#endif
-}
-
 // The kernel zeroes fresh pages on first touch; do that for the big Sample array on all threads at once
 // rather than inside resize() on one.
 void prefault(void* p, std::size_t bytes, unsigned threads) {
@@ -741,6 +721,7 @@ std::variant<GyroLog, LogError> readGyroLog(const std::string& pathIn, const Rea
         sink.rate = log.rates_dps.data();
     } else {
         log.samples.reserve(totalLines);
+        // 140 MB for 7 hours: on huge pages its first touch costs ~70 faults instead of ~35,000.
         adviseHugePages(log.samples.data(), totalLines * sizeof(Sample));
         prefault(log.samples.data(), totalLines * sizeof(Sample), threads);
         log.samples.resize(totalLines);
