@@ -7,8 +7,8 @@
 // sin(psi), A = omega_e cos(latitude). Every estimator here recovers (c, s) and their covariance, then psi =
 // atan2(s, c) and var(psi) = (s^2 var_c + c^2 var_s - 2 c s cov_cs) / (c^2 + s^2)^2.
 #include "core/math/noise_model.h"
-#include "core/math/northfinding/heading_estimate.h"
-#include "core/math/sample.h"
+#include "core/stream/heading_estimate.h"
+#include "core/stream/sample.h"
 
 #include <limits>
 #include <optional>

@@ -1,0 +1,166 @@
+// The classic closed-form estimators (paper eq. 9 and the four-position atan2), kept for comparison with the
+// fit.
+#include "core/math/northfinding/estimator_internal.h"
+#include "core/math/northfinding/estimators.h"
+#include "core/math/units.h"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace northseek::northfinding {
+
+using detail::fmt;
+using detail::invalid;
+using detail::sameAngle;
+using units::degToRad;
+using units::radToDeg;
+
+namespace {
+
+// Pools repeats of one table angle: inverse-variance weighted mean (equal weights when a sem is missing).
+struct Pooled {
+    double mean = 0.0, sem = 0.0;
+    long samples = 0;
+    int count = 0;
+};
+Pooled pool(const std::vector<PositionMean>& means, double angle, double tol) {
+    Pooled p;
+    double sw = 0.0, swy = 0.0;
+    bool haveSem = true;
+    for (const auto& m : means)
+        if (sameAngle(m.table_deg, angle, tol) && !(m.sem_dps > 0.0 && std::isfinite(m.sem_dps)))
+            haveSem = false;
+    for (const auto& m : means) {
+        if (!sameAngle(m.table_deg, angle, tol))
+            continue;
+        const double w = haveSem ? 1.0 / (m.sem_dps * m.sem_dps) : 1.0;
+        sw += w;
+        swy += w * m.mean_rate_dps;
+        p.samples += m.samples;
+        ++p.count;
+    }
+    if (p.count == 0)
+        return p;
+    p.mean = swy / sw;
+    p.sem = haveSem ? std::sqrt(1.0 / sw) : std::numeric_limits<double>::quiet_NaN();
+    return p;
+}
+
+void addTwoPositionDiagnostics(HeadingEstimate& e, double alpha) {
+    e.diagnostics.push_back(fmt("two-position cannot tell east from west: %.2f deg is equally consistent",
+                                e.alternative_headings_deg.front()));
+    if (std::fabs(std::sin(alpha)) < 0.5)
+        e.diagnostics.push_back(fmt("two-position near north/south (axis %.0f deg from the N-S line): "
+                                    "ill-conditioned, sigma %.1f deg; use four-position or the fit",
+                                    radToDeg(std::min(alpha, units::pi - alpha)), e.sigma_deg));
+    e.diagnostics.push_back(
+        "two-position assumes the amplitude A = omega_e cos(latitude) exactly (scale factor "
+        "and latitude errors go into the heading)");
+}
+
+} // namespace
+
+HeadingEstimate estimateTwoPosition(const std::vector<PositionMean>& means, double latitudeDeg) {
+    const std::string method = "two-position";
+    if (auto msg = validateLatitude(latitudeDeg); !msg.empty())
+        return invalid(method, msg);
+    if (means.empty())
+        return invalid(method, "no dwell data (no samples with phase dwell or a constant table angle)");
+    const double tol = 0.5;
+    const double th1 = means.front().table_deg;
+    const Pooled p1 = pool(means, th1, tol);
+    const Pooled p2 = pool(means, th1 + 180.0, tol);
+    if (p2.count == 0)
+        return invalid(
+            method,
+            fmt("two-position needs a dwell 180 deg from the first one (at %.1f deg); none found", th1));
+    const double a = units::horizontalEarthRateDegPerS(latitudeDeg);
+    HeadingEstimate e;
+    e.method = method;
+    e.valid = true;
+    e.latitude_deg = latitudeDeg;
+    const double r = (p1.mean - p2.mean) / (2.0 * a);
+    if (std::fabs(r) > 1.0)
+        e.diagnostics.push_back(
+            fmt("(w1 - w2) / 2A = %.3f exceeds 1 in magnitude (noise, wrong latitude or scale "
+                "factor): clipped",
+                r));
+    const double rc = std::clamp(r, -1.0, 1.0);
+    const double alpha = std::acos(rc); // azimuth of the axis at th1, in [0, pi]: east/west ambiguous
+    const double sr = std::sqrt(p1.sem * p1.sem + p2.sem * p2.sem) / (2.0 * a);
+    // d alpha / d r = 1 / sqrt(1 - r^2); at |r| -> 1 the error is sqrt(2 |dr|) instead, whose rms is
+    // sqrt(0.8 sigma_r): the floor on 1 - r^2 joins the two regimes.
+    const double sa = std::isfinite(sr) ? sr / std::sqrt(std::max(1.0 - rc * rc, 1.25 * sr)) : kNaN;
+    e.heading_deg = angles::wrap360(radToDeg(alpha) - th1);
+    e.alternative_headings_deg.push_back(angles::wrap360(-radToDeg(alpha) - th1));
+    e.sigma_deg = std::isfinite(sa) ? std::min(180.0, radToDeg(sa)) : kNaN;
+    const double half = std::isfinite(e.sigma_deg) ? std::min(180.0, detail::kZ95 * e.sigma_deg) : 180.0;
+    e.ci95_low_deg = angles::wrap360(e.heading_deg - half);
+    e.ci95_high_deg = angles::wrap360(e.heading_deg + half);
+    e.amplitude_dps = a; // assumed, not measured: two positions cannot separate A from cos(psi)
+    e.amplitude_sigma_dps = 0.0;
+    e.latitude_from_amplitude_deg = kNaN;
+    e.bias_dps = 0.5 * (p1.mean + p2.mean);
+    e.c_dps = a * std::cos(degToRad(e.heading_deg));
+    e.s_dps = a * std::sin(degToRad(e.heading_deg));
+    e.sigma_basis = "white";
+    e.positions = means;
+    for (const auto& m : means)
+        if (sameAngle(m.table_deg, th1, tol) || sameAngle(m.table_deg, th1 + 180.0, tol))
+            e.total_time_s += m.duration_s;
+    if (!std::isfinite(sa)) {
+        e.valid = false;
+        e.error = "two-position needs the standard error of each dwell (at least 2 samples each)";
+        return e;
+    }
+    addTwoPositionDiagnostics(e, alpha);
+    return e;
+}
+
+HeadingEstimate estimateFourPosition(const std::vector<PositionMean>& means, double latitudeDeg) {
+    const std::string method = "four-position";
+    if (std::isfinite(latitudeDeg))
+        if (auto msg = validateLatitude(latitudeDeg); !msg.empty())
+            return invalid(method, msg);
+    if (means.empty())
+        return invalid(method, "no dwell data (no samples with phase dwell or a constant table angle)");
+    const double tol = 0.5;
+    const double th0 = means.front().table_deg;
+    Pooled p[4];
+    for (int k = 0; k < 4; ++k) {
+        p[k] = pool(means, th0 + 90.0 * k, tol);
+        if (p[k].count == 0)
+            return invalid(method,
+                           fmt("four-position needs dwells at %.1f deg + 0/90/180/270; none at %.1f deg", th0,
+                               angles::wrap360(th0 + 90.0 * k)));
+        if (!std::isfinite(p[k].sem))
+            return invalid(method,
+                           "four-position needs the standard error of each dwell (at least 2 samples each)");
+    }
+    // In the frame of the axis at th0: c' = (w0 - w180) / 2, s' = (w270 - w90) / 2 (METHOD.md section 3).
+    const double cp = 0.5 * (p[0].mean - p[2].mean), sp = 0.5 * (p[3].mean - p[1].mean);
+    const double vcp = 0.25 * (p[0].sem * p[0].sem + p[2].sem * p[2].sem);
+    const double vsp = 0.25 * (p[3].sem * p[3].sem + p[1].sem * p[1].sem);
+    // Rotate back by -th0: psi = psi' - th0, c = c' cos th0 + s' sin th0, s = s' cos th0 - c' sin th0.
+    const double t = degToRad(th0), ct = std::cos(t), st = std::sin(t);
+    Eigen::Matrix2d rot;
+    rot << ct, st, -st, ct;
+    const Eigen::Vector2d cs = rot * Eigen::Vector2d(cp, sp);
+    const Eigen::Matrix2d cov = rot * Eigen::Vector2d(vcp, vsp).asDiagonal() * rot.transpose();
+    HeadingEstimate e;
+    e.method = method;
+    setHeadingFromComponents(e, cs(0), cs(1), cov(0, 0), cov(1, 1), cov(0, 1), latitudeDeg);
+    e.sigma_basis = "white";
+    e.bias_dps = 0.25 * (p[0].mean + p[1].mean + p[2].mean + p[3].mean);
+    e.positions = means;
+    for (const auto& m : means)
+        for (int k = 0; k < 4; ++k)
+            if (sameAngle(m.table_deg, th0 + 90.0 * k, tol))
+                e.total_time_s += m.duration_s;
+    return e;
+}
+
+} // namespace northseek::northfinding
