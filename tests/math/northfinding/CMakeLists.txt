@@ -8,3 +8,6 @@ northseek_add_qtest(tst_cli_northfinding SOURCES tst_cli_northfinding.cpp sim_he
                     LIBS northseek_noise Qt6::Core)
 target_compile_definitions(tst_cli_northfinding PRIVATE NORTHSEEK_CLI_EXE="$<TARGET_FILE:northseek-cli>")
 add_dependencies(tst_cli_northfinding northseek-cli)
+# DwellTracker: the dwell rule fed sample by sample against positionMeans / dwellMask.
+northseek_add_qtest(tst_northfinding_dwell SOURCES tst_dwell_tracker.cpp sim_helpers.h
+                    LIBS northseek_northfinding northseek_noise)

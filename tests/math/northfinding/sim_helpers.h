@@ -5,8 +5,8 @@
 #include "core/math/angles.h"
 #include "core/math/noise/gyro_model.h"
 #include "core/math/noise/random.h"
-#include "core/math/northfinding/heading_estimate.h"
-#include "core/math/sample.h"
+#include "core/stream/heading_estimate.h"
+#include "core/stream/sample.h"
 #include "core/math/units.h"
 
 #include <cmath>
