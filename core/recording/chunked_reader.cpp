@@ -1,0 +1,248 @@
+// The gyro log's rows, counted and parsed in parallel chunks (see chunked_reader.h).
+#include "core/recording/chunked_reader.h"
+#include "core/recording/log_text.h"
+#include "core/recording/range_reader.h"
+
+#include <algorithm>
+#include <cstring>
+#include <thread>
+#include <vector>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
+
+namespace northseek::recording::detail {
+
+namespace {
+
+// The kernel zeroes fresh pages on first touch; do that for the big Sample array on all threads at once
+// rather than inside resize() on one.
+void prefault(void* p, std::size_t bytes, unsigned threads) {
+#if defined(__linux__) && defined(MADV_POPULATE_WRITE)
+    if (threads < 2 || bytes < (std::size_t(64) << 20))
+        return;
+    constexpr std::uintptr_t page = 4096;
+    const std::uintptr_t b = (reinterpret_cast<std::uintptr_t>(p) + page - 1) & ~(page - 1);
+    const std::uintptr_t e = (reinterpret_cast<std::uintptr_t>(p) + bytes) & ~(page - 1);
+    if (e <= b)
+        return;
+    std::vector<std::thread> pool;
+    const std::uintptr_t step = ((e - b) / threads + page - 1) & ~(page - 1);
+    for (unsigned i = 0; i < threads; ++i) {
+        const std::uintptr_t lo = b + i * step;
+        const std::uintptr_t hi = std::min(e, lo + step);
+        if (lo < hi)
+            pool.emplace_back(
+                [lo, hi] { madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_POPULATE_WRITE); });
+    }
+    for (auto& t : pool)
+        t.join();
+#else
+    (void)p;
+    (void)bytes;
+    (void)threads;
+#endif
+}
+
+// work(i) for every chunk i, chunk 0 on the calling thread.
+template <class Work> void onAllChunks(std::size_t chunks, Work&& work) {
+    std::vector<std::thread> pool;
+    for (std::size_t i = 1; i < chunks; ++i)
+        pool.emplace_back([&, i] { work(i); });
+    work(std::size_t(0));
+    for (auto& t : pool)
+        t.join();
+}
+
+} // namespace
+
+void RowSink::allocate(std::size_t rows, unsigned threads) {
+    if (ratesOnly_) {
+        log_.rates_dps.resize(rows); // huge pages, not zeroed: the parse writes every row
+        rate_ = log_.rates_dps.data();
+        return;
+    }
+    log_.samples.reserve(rows);
+    // 140 MB for 7 hours: on huge pages its first touch costs ~70 faults instead of ~35,000.
+    adviseHugePages(log_.samples.data(), rows * sizeof(Sample));
+    prefault(log_.samples.data(), rows * sizeof(Sample), threads);
+    log_.samples.resize(rows);
+    samples_ = log_.samples.data();
+}
+
+void RowSink::move(std::size_t to, std::size_t from, std::size_t count) const {
+    if (samples_)
+        std::memmove(static_cast<void*>(samples_ + to), static_cast<const void*>(samples_ + from),
+                     count * sizeof(Sample));
+    if (rate_)
+        std::memmove(rate_ + to, rate_ + from, count * sizeof(double));
+}
+
+void RowSink::shrink(std::size_t rows, bool linesDropped) {
+    if (ratesOnly_) {
+        log_.rates_dps.resize(rows);
+        return;
+    }
+    log_.samples.resize(rows);
+    if (linesDropped) // seq was the row's line index in the data
+        for (std::size_t i = 0; i < rows; ++i)
+            log_.samples[i].seq = i;
+}
+
+ChunkedReader::ChunkedReader(QFile& file, std::uint64_t begin, std::uint64_t end, long firstLine,
+                             LargeVector<char> buffer)
+    : file_(file), begin_(begin), end_(end), firstLine_(firstLine) {
+    // Below 1 MB the threads cost more than they save.
+    const unsigned threads =
+        end - begin < (1u << 20) ? 1u : std::max(1u, std::min(8u, std::thread::hardware_concurrency()));
+    chunks_.resize(threads);
+    buffers_.resize(threads);
+    buffers_[0] = std::move(buffer);
+}
+
+bool ChunkedReader::placeBoundaries() {
+    const std::uint64_t bytes = end_ - begin_;
+    const std::size_t n = chunks_.size();
+    std::uint64_t b = begin_;
+    for (std::size_t i = 0; i < n; ++i) {
+        std::uint64_t e = i + 1 == n ? end_ : begin_ + bytes * (i + 1) / n;
+        e = std::max(e, b);
+        if (i + 1 < n && e < end_) {
+            const auto next = nextLineStart(file_, e, end_, buffers_[0]);
+            if (!next)
+                return false;
+            e = *next;
+        }
+        chunks_[i].begin = b;
+        chunks_[i].end = e;
+        b = e;
+    }
+    return true;
+}
+
+bool ChunkedReader::countLines() {
+    if (!placeBoundaries())
+        return false;
+    // Newlines, plus a last line without one. A plain byte count vectorizes; memchr per line pays a call per
+    // row.
+    std::vector<char> failed(chunks_.size(), 0);
+    onAllChunks(chunks_.size(), [&](std::size_t i) {
+        Chunk& ch = chunks_[i];
+        std::size_t n = 0;
+        char lastByte = '\n';
+        failed[i] =
+            !RangeReader(file_, ch.begin, ch.end, buffers_[i]).blocks([&](const char* b, std::size_t len) {
+                std::size_t k = 0;
+                for (std::size_t j = 0; j < len; ++j)
+                    k += b[j] == '\n';
+                n += k;
+                lastByte = b[len - 1];
+                return true;
+            });
+        ch.lines = n + (lastByte != '\n' ? 1 : 0);
+    });
+    if (std::find(failed.begin(), failed.end(), 1) != failed.end())
+        return false;
+    totalLines_ = 0;
+    for (Chunk& ch : chunks_) {
+        ch.firstLine = firstLine_ + static_cast<long>(totalLines_);
+        ch.firstRow = totalLines_;
+        totalLines_ += ch.lines;
+    }
+    return true;
+}
+
+std::optional<RowFailure> ChunkedReader::parse(const RowParser& parser, const RowSink& sink,
+                                               std::vector<ChunkIntervals>* intervals,
+                                               const std::function<void(double)>* progress) {
+    if (intervals)
+        intervals->assign(chunks_.size(), ChunkIntervals(sampledStride(totalLines_)));
+    // Chunk 0 (the calling thread's) reports for all: the chunks are equal in size and parsed at the same
+    // pace.
+    onAllChunks(chunks_.size(), [&](std::size_t i) {
+        parseChunk(i, parser, sink, intervals ? &(*intervals)[i] : nullptr, i == 0 ? progress : nullptr);
+    });
+    for (const Chunk& ch : chunks_) {
+        if (ch.errorLine > 0)
+            return RowFailure{ch.errorLine, ch.error};
+        if (ch.readFailed)
+            return RowFailure{};
+    }
+    return std::nullopt;
+}
+
+void ChunkedReader::parseChunk(std::size_t i, const RowParser& parser, const RowSink& sink,
+                               ChunkIntervals* intervals, const std::function<void(double)>* progress) {
+    Chunk& ch = chunks_[i];
+    long line = ch.firstLine;
+    std::size_t row = 0;
+    std::size_t sinceProgress = 0;
+    const double span = static_cast<double>(std::max<std::uint64_t>(1, ch.end - ch.begin));
+    const bool ok =
+        RangeReader(file_, ch.begin, ch.end, buffers_[i]).lines([&](std::string_view text, std::uint64_t at) {
+            if (!text.empty() && text.back() == '\r')
+                text.remove_suffix(1);
+            if (isDataLine(text)) {
+                Sample s;
+                std::string problem = parser.parse(text, s);
+                if (!problem.empty()) {
+                    ch.errorLine = line;
+                    ch.error = std::move(problem);
+                    return false;
+                }
+                const std::size_t g = ch.firstRow + row;
+                s.seq = static_cast<std::uint64_t>(g); // until RowSink::shrink renumbers
+                sink.put(g, s);
+                if (intervals)
+                    intervals->add(g, s.t_s);
+                ++row;
+            }
+            ++line;
+            if (progress && ++sinceProgress == 65536) {
+                sinceProgress = 0;
+                (*progress)(static_cast<double>(at - ch.begin) / span);
+            }
+            return true;
+        });
+    ch.rows = row;
+    ch.readFailed = !ok;
+}
+
+std::size_t ChunkedReader::compact(const RowSink& sink) const {
+    // Rare: comment or blank lines among the rows. Usually nothing moves.
+    std::size_t rows = 0;
+    for (const Chunk& ch : chunks_) {
+        if (ch.firstRow != rows)
+            sink.move(rows, ch.firstRow, ch.rows);
+        rows += ch.rows;
+    }
+    return rows;
+}
+
+long ChunkedReader::lineOfRow(std::size_t r) {
+    std::size_t before = 0;
+    for (const Chunk& ch : chunks_) {
+        if (r < before + ch.rows) {
+            const std::size_t k = r - before;
+            if (ch.rows == ch.lines) // no line of the chunk was dropped: row k is its line k
+                return ch.firstLine + static_cast<long>(k);
+            long ln = ch.firstLine, found = lastLine();
+            std::size_t seen = 0;
+            RangeReader(file_, ch.begin, ch.end, buffers_[0])
+                .lines([&](std::string_view text, std::uint64_t) {
+                    if (isDataLine(text) && seen++ == k) {
+                        found = ln;
+                        return false;
+                    }
+                    ++ln;
+                    return true;
+                });
+            return found;
+        }
+        before += ch.rows;
+    }
+    return lastLine();
+}
+
+} // namespace northseek::recording::detail

@@ -1,0 +1,97 @@
+#pragma once
+// Private to the gyro log reader: the rows, read in parallel. The data's byte range is split at line
+// boundaries into one chunk per thread; a first pass counts each chunk's lines, so that each knows where its
+// rows go, and a second parses them straight into the output array, with no per-row allocation and no copy
+// of the whole file.
+#include "core/math/huge_page_allocator.h"
+#include "core/recording/gyro_log.h"
+#include "core/recording/row_parser.h"
+#include "core/recording/time_base.h"
+
+#include <QFile>
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace northseek::recording::detail {
+
+// Where parsed rows go: the log's Sample array, or (ratesOnly) just its rate column.
+class RowSink {
+public:
+    RowSink(GyroLog& log, bool ratesOnly) : log_(log), ratesOnly_(ratesOnly) {}
+
+    // Room for `rows` rows, its pages faulted in on up to `threads` threads when that pays.
+    void allocate(std::size_t rows, unsigned threads);
+    void put(std::size_t i, const Sample& s) const {
+        if (samples_)
+            samples_[i] = s;
+        else
+            rate_[i] = s.rate_dps;
+    }
+    void move(std::size_t to, std::size_t from, std::size_t count) const;
+    // Keeps the first `rows`; their seq is renumbered when lines among them were dropped.
+    void shrink(std::size_t rows, bool linesDropped);
+
+private:
+    GyroLog& log_;
+    bool ratesOnly_;
+    Sample* samples_ = nullptr;
+    double* rate_ = nullptr;
+};
+
+struct RowFailure {
+    long line = 0; // 0: a read failed
+    std::string problem;
+};
+
+class ChunkedReader {
+public:
+    // [begin, end) of `file`, whose first line is line `firstLine`; `buffer` is the calling thread's read
+    // buffer, reused as one chunk's.
+    ChunkedReader(QFile& file, std::uint64_t begin, std::uint64_t end, long firstLine,
+                  LargeVector<char> buffer);
+
+    unsigned threads() const { return static_cast<unsigned>(chunks_.size()); }
+    // First pass: the chunk boundaries and every chunk's line count. False on a read error.
+    bool countLines();
+    std::size_t lines() const { return totalLines_; }
+    long lastLine() const { return firstLine_ + static_cast<long>(totalLines_) - 1; }
+
+    // Second pass: row k of the data lines goes to `sink` at k (lines that are no rows leave holes, closed by
+    // compact). `intervals`, when given, gets each chunk's ChunkIntervals, in file order. The failure is the
+    // first one in file order.
+    std::optional<RowFailure> parse(const RowParser& parser, const RowSink& sink,
+                                    std::vector<ChunkIntervals>* intervals,
+                                    const std::function<void(double)>* progress);
+    // Closes the holes; the number of rows.
+    std::size_t compact(const RowSink& sink) const;
+    // The file line of row r, for messages about rows found wrong after parsing.
+    long lineOfRow(std::size_t r);
+
+private:
+    struct Chunk {
+        std::uint64_t begin = 0, end = 0; // byte range [begin, end), whole lines
+        long firstLine = 0;               // 1-based line number of the chunk's first line
+        std::size_t lines = 0;            // lines in it (a last line without '\n' counts)
+        std::size_t firstRow = 0;         // where its rows go in the output
+        std::size_t rows = 0;             // rows actually parsed
+        long errorLine = 0;               // 0: none
+        std::string error;
+        bool readFailed = false;
+    };
+    bool placeBoundaries();
+    void parseChunk(std::size_t i, const RowParser& parser, const RowSink& sink, ChunkIntervals* intervals,
+                    const std::function<void(double)>* progress);
+
+    QFile& file_;
+    std::uint64_t begin_, end_;
+    long firstLine_;
+    std::size_t totalLines_ = 0;
+    std::vector<Chunk> chunks_;
+    std::vector<LargeVector<char>> buffers_; // one per chunk, kept for both passes
+};
+
+} // namespace northseek::recording::detail

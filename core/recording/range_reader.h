@@ -1,0 +1,106 @@
+#pragma once
+// Private to the gyro log reader: one byte range of the open file, read through a small reused buffer. Why
+// not the whole file in one buffer: on these VMs the kernel's first touch of a fresh 4 kB page costs ~11 us,
+// more than parsing the 4 kB in it, so a 72 MB copy of a 7-hour log cost more than its parse. A 512 kB buffer
+// is touched once and stays in cache. Positional reads (pread) let several threads share one descriptor.
+#include "core/math/huge_page_allocator.h"
+#include "core/recording/gyro_log.h"
+
+#include <QFile>
+
+#include <algorithm>
+#include <cstdint>
+#include <cstring>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace northseek::recording::detail {
+
+class RangeReader {
+public:
+    static constexpr std::size_t bufferBytes = std::size_t(1) << 19;
+
+    RangeReader(QFile& file, std::uint64_t from, std::uint64_t to, LargeVector<char>& buffer)
+        : file_(file), from_(from), to_(to), buf_(buffer) {
+        if (buf_.size() < bufferBytes)
+            buf_.resize(bufferBytes);
+    }
+
+    // g(const char* data, std::size_t n) -> bool (false: stop) on consecutive pieces of the range. False on
+    // a read error.
+    template <class G> bool blocks(G&& g) {
+        for (std::uint64_t off = from_; off < to_;) {
+            const long long got = readAt(buf_.data(), std::min<std::uint64_t>(buf_.size(), to_ - off), off);
+            if (got <= 0)
+                return false;
+            if (!g(static_cast<const char*>(buf_.data()), static_cast<std::size_t>(got)))
+                return true;
+            off += static_cast<std::uint64_t>(got);
+        }
+        return true;
+    }
+
+    // f(std::string_view line, std::uint64_t lineStart) -> bool (false: stop) for each line of the range,
+    // without its '\n' (a '\r' stays); the range's last line may lack the '\n'. False on a read error.
+    template <class F> bool lines(F&& f) {
+        std::size_t len = 0;        // bytes held in buf_
+        std::uint64_t base = from_; // file offset of buf_[0]
+        while (true) {
+            const std::uint64_t next = base + len;
+            if (next < to_) {
+                if (len == buf_.size()) // one line longer than the buffer: hold all of it
+                    buf_.resize(buf_.size() * 2);
+                const long long got =
+                    readAt(buf_.data() + len, std::min<std::uint64_t>(buf_.size() - len, to_ - next), next);
+                if (got <= 0)
+                    return false;
+                len += static_cast<std::size_t>(got);
+            }
+            const bool last = base + len >= to_;
+            const char* const b = buf_.data();
+            const char* p = b;
+            const char* const e = b + len;
+            while (const char* nl =
+                       static_cast<const char*>(std::memchr(p, '\n', static_cast<std::size_t>(e - p)))) {
+                if (!f(std::string_view(p, static_cast<std::size_t>(nl - p)),
+                       base + static_cast<std::uint64_t>(p - b)))
+                    return true;
+                p = nl + 1;
+            }
+            if (last) {
+                if (p < e)
+                    f(std::string_view(p, static_cast<std::size_t>(e - p)),
+                      base + static_cast<std::uint64_t>(p - b));
+                return true;
+            }
+            const std::size_t used = static_cast<std::size_t>(p - b);
+            std::memmove(buf_.data(), p, len - used);
+            len -= used;
+            base += used;
+        }
+    }
+
+private:
+    long long readAt(char* into, std::size_t n, std::uint64_t offset);
+
+    QFile& file_;
+    std::uint64_t from_, to_;
+    LargeVector<char>& buf_;
+    std::unique_ptr<QFile> own_;
+};
+
+// Byte offset just past the first '\n' at or after `from` (or `end`); nullopt on a read error.
+std::optional<std::uint64_t> nextLineStart(QFile& file, std::uint64_t from, std::uint64_t end,
+                                           LargeVector<char>& buffer);
+
+// Byte offset just past the last '\n' of [0, size) (0 when there is none), reading back from the end;
+// nullopt on a read error.
+std::optional<std::uint64_t> endOfLastLine(QFile& file, std::uint64_t size, LargeVector<char>& buffer);
+
+// What any failed read of `file` (opened from `path`) is reported as. The positional reads bypass QFile, so
+// a failure there leaves no QFile error to show: then the file shrank or failed under the reader.
+LogError cannotRead(const QFile& file, const std::string& path);
+
+} // namespace northseek::recording::detail
