@@ -1,12 +1,12 @@
 // The gyro log's rows, counted and parsed in parallel chunks (see chunked_reader.h).
 #include "core/recording/chunked_reader.h"
+#include "core/math/parallel_for.h"
 #include "core/recording/log_text.h"
 #include "core/recording/range_reader.h"
 
 #include <algorithm>
 #include <cstring>
 #include <thread>
-#include <vector>
 
 #if defined(__linux__)
 #include <sys/mman.h>
@@ -27,32 +27,18 @@ void prefault(void* p, std::size_t bytes, unsigned threads) {
     const std::uintptr_t e = (reinterpret_cast<std::uintptr_t>(p) + bytes) & ~(page - 1);
     if (e <= b)
         return;
-    std::vector<std::thread> pool;
     const std::uintptr_t step = ((e - b) / threads + page - 1) & ~(page - 1);
-    for (unsigned i = 0; i < threads; ++i) {
+    parallelFor(threads, threads, [&](std::size_t i) {
         const std::uintptr_t lo = b + i * step;
         const std::uintptr_t hi = std::min(e, lo + step);
         if (lo < hi)
-            pool.emplace_back(
-                [lo, hi] { madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_POPULATE_WRITE); });
-    }
-    for (auto& t : pool)
-        t.join();
+            madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_POPULATE_WRITE);
+    });
 #else
     (void)p;
     (void)bytes;
     (void)threads;
 #endif
-}
-
-// work(i) for every chunk i, chunk 0 on the calling thread.
-template <class Work> void onAllChunks(std::size_t chunks, Work&& work) {
-    std::vector<std::thread> pool;
-    for (std::size_t i = 1; i < chunks; ++i)
-        pool.emplace_back([&, i] { work(i); });
-    work(std::size_t(0));
-    for (auto& t : pool)
-        t.join();
 }
 
 } // namespace
@@ -94,8 +80,7 @@ ChunkedReader::ChunkedReader(QFile& file, std::uint64_t begin, std::uint64_t end
                              LargeVector<char> buffer)
     : file_(file), begin_(begin), end_(end), firstLine_(firstLine) {
     // Below 1 MB the threads cost more than they save.
-    const unsigned threads =
-        end - begin < (1u << 20) ? 1u : std::max(1u, std::min(8u, std::thread::hardware_concurrency()));
+    const unsigned threads = end - begin < (1u << 20) ? 1u : std::min(8u, hardwareThreads());
     chunks_.resize(threads);
     buffers_.resize(threads);
     buffers_[0] = std::move(buffer);
@@ -127,7 +112,7 @@ bool ChunkedReader::countLines() {
     // Newlines, plus a last line without one. A plain byte count vectorizes; memchr per line pays a call per
     // row.
     std::vector<char> failed(chunks_.size(), 0);
-    onAllChunks(chunks_.size(), [&](std::size_t i) {
+    parallelFor(chunks_.size(), threads(), [&](std::size_t i) {
         Chunk& ch = chunks_[i];
         std::size_t n = 0;
         char lastByte = '\n';
@@ -158,10 +143,16 @@ std::optional<RowFailure> ChunkedReader::parse(const RowParser& parser, const Ro
                                                const std::function<void(double)>* progress) {
     if (intervals)
         intervals->assign(chunks_.size(), ChunkIntervals(sampledStride(totalLines_)));
-    // Chunk 0 (the calling thread's) reports for all: the chunks are equal in size and parsed at the same
-    // pace.
-    onAllChunks(chunks_.size(), [&](std::size_t i) {
-        parseChunk(i, parser, sink, intervals ? &(*intervals)[i] : nullptr, i == 0 ? progress : nullptr);
+    // Progress comes from the calling thread only (a GUI caller updates its widgets from it), over the first
+    // chunk that thread parses: the chunks are equal in size and parsed at the same pace, so its fraction is
+    // the whole read's. `callerReports` is only touched by the calling thread.
+    const std::thread::id caller = std::this_thread::get_id();
+    bool callerReports = progress != nullptr;
+    parallelFor(chunks_.size(), threads(), [&](std::size_t i) {
+        const bool reports = std::this_thread::get_id() == caller && callerReports;
+        if (reports)
+            callerReports = false;
+        parseChunk(i, parser, sink, intervals ? &(*intervals)[i] : nullptr, reports ? progress : nullptr);
     });
     for (const Chunk& ch : chunks_) {
         if (ch.errorLine > 0)
