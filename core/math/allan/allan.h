@@ -46,7 +46,9 @@ std::string_view noiseTypeName(NoiseType t); // "white PM", "white FM (ARW)", ..
 struct AllanOptions {
     bool confidence = true;         // compute noise type, edf and the chi-square interval per point
     double confidenceLevel = 0.683; // two-sided probability of [ciLow, ciHigh] (0.683: "1 sigma")
-    int threads = 0;                // 0: std::thread::hardware_concurrency(); 1: on the calling thread
+    // 0: std::thread::hardware_concurrency(); 1: on the calling thread (records under 50 000 samples always
+    // are).
+    int threads = 0;
 };
 
 // One curve. All vectors have one entry per cluster size, ascending in m; ciLow, ciHigh, edf and noiseType
@@ -81,7 +83,8 @@ std::optional<std::vector<long>> parseTauGrid(std::string_view spec, long maxM, 
 
 // --- batch computation ---
 // Deviation at each cluster size in `m` (values < 1 or beyond what the data allow are dropped from the
-// result). Multi-threaded across taus. rates in deg/s, tau0 in s.
+// result). Multi-threaded across taus and tiles of the record, with the same numbers for any thread count.
+// rates in deg/s, tau0 in s.
 AllanCurve allanDeviation(const double* rates, std::size_t n, double tau0, const std::vector<long>& m,
                           Deviation kind = Deviation::OADEV, const AllanOptions& options = {});
 AllanCurve allanDeviation(const std::vector<double>& rates, double tau0, const std::vector<long>& m,
