@@ -59,7 +59,10 @@ private slots:
     void conversionsAreConstexpr() {
         static_assert(units::degPerSToDegPerH(2.0) == 7200.0);
         static_assert(units::degPerSqrtSToDegPerSqrtH(1.0) == 60.0);
-        QVERIFY(true);
+        // The same conversions at run time (volatile: not folded), so that both paths give the same numbers.
+        volatile double two = 2.0, one = 1.0;
+        QCOMPARE(units::degPerSToDegPerH(two), 7200.0);
+        QCOMPARE(units::degPerSqrtSToDegPerSqrtH(one), 60.0);
     }
 
     // --- angles ---
@@ -77,13 +80,16 @@ private slots:
     void wrap360() {
         QFETCH(double, in);
         QFETCH(double, out);
-        QVERIFY2(std::fabs(angles::wrap360(in) - out) < 1e-9, qPrintable(QString::number(angles::wrap360(in))));
+        QVERIFY2(std::fabs(angles::wrap360(in) - out) < 1e-9,
+                 qPrintable(QString::number(angles::wrap360(in))));
     }
     void wrap360TinyNegativeStaysBelow360() {
         const double r = angles::wrap360(-1e-17);
         QVERIFY(r >= 0.0 && r < 360.0);
     }
-    void wrap360PassesNaN() { QVERIFY(std::isnan(angles::wrap360(std::numeric_limits<double>::quiet_NaN()))); }
+    void wrap360PassesNaN() {
+        QVERIFY(std::isnan(angles::wrap360(std::numeric_limits<double>::quiet_NaN())));
+    }
     void wrap180_data() {
         QTest::addColumn<double>("in");
         QTest::addColumn<double>("out");
@@ -152,7 +158,8 @@ private slots:
         a.arw_deg_per_sqrt_h = both.arw_deg_per_sqrt_h = 0.2;
         b.bias_instability_deg_per_h = both.bias_instability_deg_per_h = 0.5;
         for (double tau : {0.1, 10.0, 1e4})
-            QVERIFY(std::fabs(allanVariance(both, tau) - allanVariance(a, tau) - allanVariance(b, tau)) < 1e-20);
+            QVERIFY(std::fabs(allanVariance(both, tau) - allanVariance(a, tau) - allanVariance(b, tau)) <
+                    1e-20);
     }
     void whiteNoiseSigmaPerSample() {
         NoiseModel m;

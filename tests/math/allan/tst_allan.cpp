@@ -18,7 +18,10 @@ using namespace northseek::allan;
 
 namespace {
 
-// NIST SP 1065 section 12.1: n0 = 1234567890, n_{i+1} = 16807 n_i mod 2147483647, y_i = n_i / 2147483647.
+// The 1000-point test suite of NIST SP 1065 (W. J. Riley, "Handbook of Frequency Stability Analysis", 2008,
+// section 12.4): n0 = 1234567890, n_{i+1} = 16807 n_i mod 2147483647, y_i = n_i / 2147483647. The y_i are
+// FREQUENCY data at tau0 = 1 (allantools' tests/nbs14/test_nbs14_1000point.py feeds them as data_type
+// "freq"), i.e. exactly the engine's rate input; n_1 = 395529916 as SP 1065 prints.
 std::vector<double> nistData() {
     std::vector<double> y;
     unsigned long long n = 1234567890ULL;
@@ -59,6 +62,8 @@ std::vector<double> randomWalk(std::size_t n, double step, unsigned seed) {
     return y;
 }
 
+// SP 1065 Table 31 (p. 108) prints the deviations at averaging factors 1, 10, 100 to 7 significant digits
+// (computed there with Stable32); allantools' nbs14_1000_devs reproduces the table (to 1e-4 in its tests).
 void checkNist(Deviation kind, const double (&ref)[3]) {
     const auto y = nistData();
     const AllanCurve c = allanDeviation(y, 1.0, {1, 10, 100}, kind);
@@ -95,6 +100,21 @@ private slots:
     void nistMdev() { checkNist(Deviation::MDEV, {2.922319e-01, 6.172376e-02, 2.170921e-02}); }
     void nistOhdev() { checkNist(Deviation::OHDEV, {2.943883e-01, 9.581083e-02, 3.237638e-02}); }
     void nistTdev() { checkNist(Deviation::TDEV, {1.687202e-01, 3.563623e-01, 1.253382e+00}); }
+    // Non-overlapping Hadamard. At 100, allantools' copy of the table has 3.910860e-02; the printed table has
+    // 3.910861e-02 (as transcribed from the NIST PDF in another implementation's nbs14 reference module),
+    // which is what 3.9108606e-02 rounds to.
+    void nistHdev() { checkNist(Deviation::HDEV, {2.943883e-01, 1.052754e-01, 3.910861e-02}); }
+    // Total deviation, "calculated using doubly reflected TOTVAR method" (SP 1065 Table 31; allantools notes
+    // that the UFFC page's 9.172131e-02 / 3.501795e-02 come from a different, bias-corrected method).
+    void nistTotdev() { checkNist(Deviation::TOTDEV, {2.922319e-01, 9.134743e-02, 3.406530e-02}); }
+    void nistSequenceStartsAsPublished() {
+        // The first iterates as published with the generator (allantools asserts the same three): the data
+        // are the test suite's, not a look-alike.
+        const auto y = nistData();
+        QCOMPARE(std::lround(y[1] * 2147483647.0), 395529916L);
+        QCOMPARE(std::lround(y[2] * 2147483647.0), 1209410747L);
+        QCOMPARE(std::lround(y[3] * 2147483647.0), 633705974L);
+    }
     void nistTau0Scales() {
         // Rate deviations do not depend on tau0 for the same cluster sizes; TDEV scales with it.
         const auto y = nistData();
