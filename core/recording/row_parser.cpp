@@ -54,16 +54,6 @@ inline const char* fastDecimal(const char* p, const char* e, double& out) {
     return p;
 }
 
-inline bool isFieldEnd(const char* p, const char* e) {
-    return p == e || *p == ',' || *p == '\r';
-}
-
-inline const char* fieldEnd(const char* p, const char* e) {
-    while (p < e && *p != ',')
-        ++p;
-    return p;
-}
-
 // A field the fast path refused, checked whole by std::from_chars so that the message says what is wrong.
 std::string slowNumber(std::string_view v, const std::string& name, double& d) {
     if (v.empty())
@@ -82,91 +72,73 @@ std::string slowNumber(std::string_view v, const std::string& name, double& d) {
     return {};
 }
 
-// A numeric field at p (leading blanks skipped), p then at its end. An empty table or temperature is NaN
-// ("unknown", as in Sample); time and rate are required. False with `problem` set when the field is bad: the
-// problem is only built then, as a good row must not allocate.
-inline bool numberField(const char*& p, const char* e, Col c, const std::string& name, Sample& s,
-                        std::string& problem) {
-    double d = 0.0;
-    const char* q = isFieldEnd(p, e) ? p : fastDecimal(p, e, d);
-    if (q) {
-        while (q < e && (*q == ' ' || *q == '\t'))
-            ++q;
-    }
-    if (!q || !isFieldEnd(q, e)) {
-        const char* fe = fieldEnd(p, e);
-        const std::string_view v = trim(std::string_view(p, static_cast<std::size_t>(fe - p)));
-        problem = slowNumber(v, name, d);
-        if (!problem.empty())
-            return false;
-        q = fe;
-    } else if (q == p) {
-        if (c == Col::Time || c == Col::Rate) {
-            problem = "empty " + name + " (a number is required)";
-            return false;
-        }
-        d = std::numeric_limits<double>::quiet_NaN();
-    }
-    switch (c) {
-    case Col::Time:
-        s.t_s = d;
-        break;
-    case Col::Rate:
-        s.rate_dps = d;
-        break;
-    case Col::Table:
-        s.table_deg = d;
-        break;
-    default:
-        s.temp_c = d;
-        break;
-    }
-    p = q;
-    return true;
-}
-
-// A phase or position field, or one the layout ignores, as numberField; empty phase and position keep their
-// defaults (unknown phase, no position).
-inline bool textField(const char*& p, const char* e, Col c, Sample& s, std::string& problem) {
-    const char* fe = fieldEnd(p, e);
-    const std::string_view v = trim(std::string_view(p, static_cast<std::size_t>(fe - p)));
-    p = fe;
-    if (c == Col::Phase && !v.empty()) {
-        s.phase = parsePhase(v);
-        if (s.phase == Phase::Unknown) {
-            problem = "phase '" + shown(v) + "' is not move, settle or dwell";
-            return false;
-        }
-    } else if (c == Col::Position && !v.empty()) {
-        int pos = 0;
-        const auto res = std::from_chars(v.data(), v.data() + v.size(), pos);
-        if (res.ec != std::errc() || res.ptr != v.data() + v.size() || pos < -1) {
-            problem = "position '" + shown(v) + "' is not a whole number >= -1";
-            return false;
-        }
-        s.position = pos;
-    }
-    return true;
-}
-
 } // namespace
 
 std::string RowParser::parse(std::string_view line, Sample& s) const {
+    auto isEnd = [](const char* p, const char* e) { return p == e || *p == ',' || *p == '\r'; };
     const char* p = line.data();
     const char* const e = line.data() + line.size();
     const std::size_t ncols = layout_.cols.size();
-    std::string problem;
     for (std::size_t field = 0;; ++field) {
         if (field >= ncols)
             return std::to_string(countFields(line)) + " fields, but the header has " + std::to_string(ncols);
         const Col c = layout_.cols[field];
         while (p < e && (*p == ' ' || *p == '\t'))
             ++p;
-        const bool good = c == Col::Time || c == Col::Rate || c == Col::Table || c == Col::Temp
-                              ? numberField(p, e, c, layout_.names[field], s, problem)
-                              : textField(p, e, c, s, problem);
-        if (!good)
-            return problem;
+        if (c == Col::Time || c == Col::Rate || c == Col::Table || c == Col::Temp) {
+            double d = 0.0;
+            const char* q = isEnd(p, e) ? p : fastDecimal(p, e, d);
+            if (q) {
+                while (q < e && (*q == ' ' || *q == '\t'))
+                    ++q;
+            }
+            if (!q || !isEnd(q, e)) {
+                // Slow path: the whole field, checked by std::from_chars, with a precise message.
+                const char* fe = p;
+                while (fe < e && *fe != ',')
+                    ++fe;
+                const std::string_view v = trim(std::string_view(p, static_cast<std::size_t>(fe - p)));
+                if (std::string problem = slowNumber(v, layout_.names[field], d); !problem.empty())
+                    return problem;
+                q = fe;
+            } else if (q == p) { // empty field: table and temperature may be unknown (NaN, as in Sample)
+                if (c == Col::Time || c == Col::Rate)
+                    return "empty " + layout_.names[field] + " (a number is required)";
+                d = std::numeric_limits<double>::quiet_NaN();
+            }
+            switch (c) {
+            case Col::Time:
+                s.t_s = d;
+                break;
+            case Col::Rate:
+                s.rate_dps = d;
+                break;
+            case Col::Table:
+                s.table_deg = d;
+                break;
+            default:
+                s.temp_c = d;
+                break;
+            }
+            p = q;
+        } else {
+            const char* fe = p;
+            while (fe < e && *fe != ',')
+                ++fe;
+            const std::string_view v = trim(std::string_view(p, static_cast<std::size_t>(fe - p)));
+            if (c == Col::Phase && !v.empty()) {
+                s.phase = parsePhase(v);
+                if (s.phase == Phase::Unknown)
+                    return "phase '" + shown(v) + "' is not move, settle or dwell";
+            } else if (c == Col::Position && !v.empty()) {
+                int pos = 0;
+                const auto res = std::from_chars(v.data(), v.data() + v.size(), pos);
+                if (res.ec != std::errc() || res.ptr != v.data() + v.size() || pos < -1)
+                    return "position '" + shown(v) + "' is not a whole number >= -1";
+                s.position = pos;
+            }
+            p = fe;
+        }
         if (p < e && *p == '\r')
             ++p;
         if (p >= e) {
