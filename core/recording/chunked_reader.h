@@ -91,7 +91,8 @@ private:
     long firstLine_;
     std::size_t totalLines_ = 0;
     std::vector<Chunk> chunks_;
-    std::vector<LargeVector<char>> buffers_; // one per chunk, kept for both passes
+    // One per chunk, kept for both passes: the parse reuses the pages the count faulted in.
+    std::vector<LargeVector<char>> buffers_;
 };
 
 } // namespace northseek::recording::detail

@@ -17,8 +17,9 @@ namespace northseek::recording::detail {
 struct TimeBase {
     double tau0_s = 0.0;
     std::string problem; // empty: the time base is sound
-    std::size_t row =
-        0; // the row whose interval is refused; 0: the problem is the column's (shown at the header)
+    // The row whose interval is refused. 0 (never an interval's row) when the problem is the column's, shown
+    // at the header.
+    std::size_t row = 0;
 };
 
 // The reference interval is the median of the intervals t[i] - t[i-1] for i = 1, 1 + stride, ... over `rows`
