@@ -38,7 +38,8 @@ struct DwellOptions {
 // settle_s seconds at that position. A dwell ends when the phase leaves Dwell, the table angle or the
 // position index changes. Each dwell is its own PositionMean (repeats of an angle stay separate, in time
 // order). Samples with a non-finite rate or table angle are never dwell samples. sem_dps is the white-noise
-// standard error std/sqrt(n).
+// standard error std/sqrt(n). The rule itself is DwellTracker's (dwell_tracker.h), which also takes a live
+// stream.
 std::vector<PositionMean> positionMeans(const std::vector<Sample>& samples, const DwellOptions& options = {});
 
 // Per sample: 1 when positionMeans() would count it as a dwell sample (for feeding the Kalman filter the same
