@@ -34,10 +34,11 @@ struct DwellOptions {
 };
 
 // Splits the stream into dwells and averages each: when any sample carries a phase, dwell samples are exactly
-// those with phase == Dwell; otherwise those whose table_deg equals the previous sample's, after the first
-// settle_s seconds at that position. A dwell ends when the phase leaves Dwell, the table angle or the
-// position index changes. Each dwell is its own PositionMean (repeats of an angle stay separate, in time
-// order). Samples with a non-finite rate or table angle are never dwell samples. sem_dps is the white-noise
+// those with phase == Dwell; otherwise those whose table_deg stays within angle_tolerance_deg of the first
+// sample at that angle, from settle_s seconds after it on (never that first sample itself). A dwell ends when
+// the phase leaves Dwell, the table angle or the position index changes. Each dwell of 2 or more samples is
+// its own PositionMean (repeats of an angle stay separate, in time order). Samples with a non-finite rate,
+// table angle or time are never dwell samples, and end the dwell they fall in. sem_dps is the white-noise
 // standard error std/sqrt(n). The rule itself is DwellTracker's (dwell_tracker.h), which also takes a live
 // stream.
 std::vector<PositionMean> positionMeans(const std::vector<Sample>& samples, const DwellOptions& options = {});
