@@ -3,12 +3,10 @@
 // ...).
 #include "app/cli/cli_support.h"
 #include "app/cli/commands.h"
-#include "core/math/filter/heading_kalman.h"
+#include "core/analysis/recorded_run.h"
 #include "core/math/noise/sensor_spec.h"
 #include "core/math/northfinding/estimators.h"
 #include "core/recording/estimate_json.h"
-#include "core/recording/gyro_log.h"
-#include "core/recording/session_reader.h"
 
 #include <QFile>
 #include <QFileInfo>
@@ -16,7 +14,6 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 
-#include <algorithm>
 #include <cmath>
 
 namespace northseek::cli {
@@ -56,27 +53,6 @@ namespace {
 
 const QString command = QStringLiteral("analyze");
 using namespace northfinding;
-
-// White-noise ARW from the dwells themselves (median of sem^2 * duration = N^2): the KF's R when no model is
-// given.
-double arwFromDwells(const std::vector<PositionMean>& means) {
-    std::vector<double> v;
-    for (const auto& m : means)
-        if (m.sem_dps > 0.0 && m.duration_s > 0.0)
-            v.push_back(m.sem_dps * m.sem_dps * m.duration_s);
-    if (v.empty())
-        return 0.0;
-    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-    return std::sqrt(v[v.size() / 2]) * 60.0;
-}
-
-bool isRotating(const std::vector<Sample>& samples) {
-    double turned = 0.0;
-    for (size_t i = 1; i < samples.size(); ++i)
-        if (std::isfinite(samples[i].table_deg) && std::isfinite(samples[i - 1].table_deg))
-            turned += std::fabs(std::remainder(samples[i].table_deg - samples[i - 1].table_deg, 360.0));
-    return turned >= 360.0;
-}
 
 QString describe(const HeadingEstimate& e) {
     if (!e.valid)
@@ -140,27 +116,26 @@ int runAnalyze(const QStringList& args) {
     const QStringList pos = parser.positionalArguments();
     if (pos.size() != 1)
         return fail(command, QStringLiteral("give exactly one FILE or SESSION (see --help)"), UsageError);
-    const QString m = parser.value(method);
-    const QStringList methods{QStringLiteral("fit"),           QStringLiteral("two-position"),
-                              QStringLiteral("four-position"), QStringLiteral("kalman"),
-                              QStringLiteral("continuous"),    QStringLiteral("all")};
-    if (!methods.contains(m))
-        return fail(command, QStringLiteral("unknown --method '%1' (%2)").arg(m, methods.join(", ")),
+    const std::optional<analysis::Method> m = analysis::parseMethod(parser.value(method).toStdString());
+    if (!m || *m == analysis::Method::Default)
+        return fail(command,
+                    QStringLiteral("unknown --method '%1' (fit, two-position, four-position, kalman, "
+                                   "continuous, all)")
+                        .arg(parser.value(method)),
                     UsageError);
-    FitOptions fo;
+    DriftModel driftModel = DriftModel::Auto;
     const QString d = parser.value(drift);
     if (d == QLatin1String("auto"))
-        fo.drift = DriftModel::Auto;
+        driftModel = DriftModel::Auto;
     else if (d == QLatin1String("none"))
-        fo.drift = DriftModel::None;
+        driftModel = DriftModel::None;
     else if (d == QLatin1String("linear"))
-        fo.drift = DriftModel::Linear;
+        driftModel = DriftModel::Linear;
     else if (d == QLatin1String("quadratic"))
-        fo.drift = DriftModel::Quadratic;
+        driftModel = DriftModel::Quadratic;
     else
         return fail(command, QStringLiteral("unknown --drift '%1' (auto, none, linear, quadratic)").arg(d),
                     UsageError);
-    fo.temperature_term = parser.isSet(temperature);
     bool ok = true;
     DwellOptions dwell;
     dwell.settle_s = parser.value(settle).toDouble(&ok);
@@ -179,21 +154,20 @@ int runAnalyze(const QStringList& args) {
     // which the experiment engine repeats the position) is not an error for them (issue #7).
     recording::ReadOptions readOptions;
     readOptions.allowNonUniform = true;
-    auto result = recording::readGyroLog(pos.first().toStdString(), readOptions);
-    if (auto* err = std::get_if<recording::LogError>(&result))
+    auto opened = analysis::openRecordedRun(pos.first(), readOptions);
+    if (auto* err = std::get_if<recording::LogError>(&opened))
         return fail(command, QString::fromStdString(err->message), BadInput);
-    const recording::GyroLog& log = std::get<recording::GyroLog>(result);
+    const analysis::RecordedRun& run = std::get<analysis::RecordedRun>(opened);
+    const recording::GyroLog& log = run.log;
     const QString file = QString::fromStdString(log.path);
 
-    double lat = std::numeric_limits<double>::quiet_NaN();
+    analysis::AnalysisOptions options = analysis::recordedAnalysisOptions(run, *m);
     if (parser.isSet(latitude)) {
-        lat = parser.value(latitude).toDouble(&ok);
+        options.latitude_deg = parser.value(latitude).toDouble(&ok);
         if (!ok)
             return fail(command, QStringLiteral("--latitude must be a number of degrees"), UsageError);
-    } else {
-        lat = recording::metadataNumber(log, "latitude_deg");
     }
-    if (const std::string msg = validateLatitude(lat); !msg.empty())
+    if (const std::string msg = validateLatitude(options.latitude_deg); !msg.empty())
         return fail(command, QString::fromStdString(msg), BadInput);
     std::string where;
     if (!allFinite(log.samples, &where))
@@ -203,73 +177,20 @@ int runAnalyze(const QStringList& args) {
                     QStringLiteral("%1: no table_deg column: a static recording has no heading (use allan)")
                         .arg(file),
                     BadInput);
-
-    // A session that recorded its sensor brings the noise model `--sensor` would give (run and replay use it
-    // too, so analyze prints what the run printed).
+    // --sensor wins over the session's recorded sensor (which run and replay used, so analyze prints what
+    // the run printed).
     QString noiseFrom;
-    if (!noise && QFileInfo(pos.first()).isDir()) {
-        recording::SessionInfo info;
-        QString ignored;
-        if (recording::readSessionInfo(pos.first(), &info, &ignored))
-            if (const auto recorded = recording::recordedSensor(info.json)) {
-                noise = recorded->noise;
-                noiseFrom = recorded->name;
-            }
-    }
-    fo.latitude_deg = lat;
-    fo.noise = noise;
-    const auto means = positionMeans(log.samples, dwell);
-    const bool rotating = isRotating(log.samples);
-
-    auto kalman = [&]() {
-        filter::HeadingKalman::Options ko;
-        ko.latitude_deg = lat;
-        if (noise) {
-            ko.noise = *noise;
-        } else {
-            ko.noise.arw_deg_per_sqrt_h = arwFromDwells(means);
-        }
-        ko.sample_interval_s = log.tau0_s > 0.0 ? log.tau0_s : 0.01;
-        if (!(ko.noise.arw_deg_per_sqrt_h > 0.0)) {
-            HeadingEstimate e;
-            e.method = "kalman";
-            e.error = means.empty()
-                          ? "no dwell data (no samples with phase dwell or a constant table angle)"
-                          : "cannot tune the Kalman filter: the dwells show no noise (give --sensor)";
-            return e;
-        }
-        filter::HeadingKalman kf(ko);
-        const auto mask = means.empty() && rotating ? std::vector<char>(log.samples.size(), 1)
-                                                    : dwellMask(log.samples, dwell);
-        for (size_t i = 0; i < log.samples.size(); ++i)
-            if (mask[i] && log.samples[i].phase != Phase::Move && log.samples[i].phase != Phase::Settle)
-                kf.update(log.samples[i]);
-        HeadingEstimate e = kf.current();
-        if (!e.valid && means.empty() && !rotating)
-            e.error = "no dwell data (no samples with phase dwell or a constant table angle)";
-        e.positions = means;
-        if (!noise)
-            e.diagnostics.push_back(
-                "tuned from the dwells' white noise only (give --sensor for bias instability)");
-        return e;
-    };
-    auto continuous = [&]() {
-        ContinuousOptions co;
-        co.latitude_deg = lat;
-        co.drift = fo.drift;
-        return estimateContinuous(log.samples, co);
-    };
-    auto run = [&](const QString& name) -> HeadingEstimate {
-        if (name == QLatin1String("fit"))
-            return means.empty() && rotating ? continuous() : estimateFit(means, fo);
-        if (name == QLatin1String("two-position"))
-            return estimateTwoPosition(means, lat);
-        if (name == QLatin1String("four-position"))
-            return estimateFourPosition(means, lat);
-        if (name == QLatin1String("continuous"))
-            return continuous();
-        return kalman();
-    };
+    if (noise)
+        options.noise = noise;
+    else if (run.sensor)
+        noiseFrom = run.sensor->name;
+    options.drift = driftModel;
+    options.temperature_term = parser.isSet(temperature);
+    options.dwell = dwell;
+    const analysis::AnalysisResult result = analysis::analyze(log.samples, options);
+    if (!result.error.empty())
+        return fail(command, QStringLiteral("%1: %2").arg(file, QString::fromStdString(result.error)),
+                    BadInput);
 
     // Said in the readable output; the JSON says sigma_basis "noise model", as the run's own result does.
     const QString noiseLine =
@@ -277,8 +198,8 @@ int runAnalyze(const QStringList& args) {
             ? QString()
             : QStringLiteral("noise model: the recorded sensor %1 (session.json; --sensor overrides)\n")
                   .arg(noiseFrom);
-    if (m != QLatin1String("all")) {
-        const HeadingEstimate e = run(m);
+    if (*m != analysis::Method::All) {
+        const HeadingEstimate e = result.first();
         if (!e.valid)
             return fail(command, QStringLiteral("%1: %2").arg(file, QString::fromStdString(e.error)),
                         BadInput);
@@ -291,29 +212,19 @@ int runAnalyze(const QStringList& args) {
         }
         return Ok;
     }
-    QStringList names{QStringLiteral("fit"), QStringLiteral("two-position"), QStringLiteral("four-position"),
-                      QStringLiteral("kalman")};
-    if (rotating && means.empty())
-        names = {QStringLiteral("continuous"), QStringLiteral("kalman")};
+    if (!result.best())
+        return fail(command, QStringLiteral("%1: %2").arg(file, QString::fromStdString(result.first().error)),
+                    BadInput);
     QJsonArray arr;
     QString text;
-    bool anyValid = false;
-    std::string firstError;
-    for (const auto& n : names) {
-        const HeadingEstimate e = run(n);
-        anyValid = anyValid || e.valid;
-        if (!e.valid && firstError.empty())
-            firstError = e.error;
+    for (const HeadingEstimate& e : result.estimates) {
         arr.append(recording::headingEstimateToJson(e));
         text += describe(e);
     }
-    if (!anyValid)
-        return fail(command, QStringLiteral("%1: %2").arg(file, QString::fromStdString(firstError)),
-                    BadInput);
     if (parser.isSet(json)) {
         QJsonObject o;
         o.insert(QStringLiteral("file"), file);
-        o.insert(QStringLiteral("latitude_deg"), lat);
+        o.insert(QStringLiteral("latitude_deg"), options.latitude_deg);
         o.insert(QStringLiteral("methods"), arr);
         printOut(QString::fromUtf8(QJsonDocument(o).toJson(QJsonDocument::Indented)));
     } else {

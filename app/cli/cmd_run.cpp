@@ -164,10 +164,9 @@ int runRun(const QStringList& args) {
                             .arg(live.sigma_deg, 0, 'f', 2);
             printErr(line);
         });
-    QObject::connect(&exp, &experiment::Experiment::eventRaised, [quiet](const experiment::Event& e) {
-        if (!quiet && (e.kind == QLatin1String("fault") || e.kind == QLatin1String("recovery") ||
-                       e.kind == QLatin1String("error")))
-            printErr(QStringLiteral("run: %1: %2").arg(e.kind, e.message));
+    QObject::connect(&exp, &experiment::Experiment::eventRaised, [quiet](const stream::Event& e) {
+        if (!quiet && (e.isProblem() || e.kind == stream::EventKind::Recovery))
+            printErr(QStringLiteral("run: %1: %2").arg(stream::eventKindName(e.kind), e.message));
     });
 
     // SIGINT/SIGTERM -> a clean abort through the event loop (self-pipe: the handler only writes a byte).

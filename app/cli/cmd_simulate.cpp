@@ -5,6 +5,7 @@
 #include "core/experiment/experiment.h"
 #include "core/experiment/model_bench.h"
 #include "core/experiment/plan.h"
+#include "core/experiment/plan_analysis.h"
 #include "core/experiment/sequencer.h"
 #include "core/io/emulators/simulated_bench.h"
 #include "core/math/northfinding/estimators.h"
@@ -170,7 +171,7 @@ int runSimulate(const QStringList& args) {
             buffer.clear();
         }
     });
-    QObject::connect(&seq, &experiment::Sequencer::eventRaised, [&](const experiment::Event& e) {
+    QObject::connect(&seq, &experiment::Sequencer::eventRaised, [&](const stream::Event& e) {
         if (!toCsv)
             writer.append(e);
     });

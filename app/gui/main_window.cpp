@@ -1,10 +1,11 @@
 #include "app/gui/main_window.h"
 
+#include "core/analysis/analysis.h"
+#include "core/experiment/plan_analysis.h"
 #include "core/math/allan/allan.h"
 #include "core/math/allan/noise_fit.h"
 #include "core/math/allan/streaming.h"
 #include "core/math/filter/paper_rate_filter.h"
-#include "core/math/northfinding/estimators.h"
 #include "core/math/units.h"
 #include "core/version.h"
 #include "widgets/compass/compass_dial.h"
@@ -392,7 +393,7 @@ bool MainWindow::startRun(QString* error) {
     auto fail = [&](const QString& m) {
         if (error)
             *error = m;
-        logInfo(QStringLiteral("error"), m);
+        logInfo(stream::EventKind::Error, m);
         return false;
     };
     if (isRunning())
@@ -468,7 +469,7 @@ bool MainWindow::startRun(QString* error) {
     devicesDock_->raise(); // connection state, identities and frame counts matter while it runs
     setWindowTitle(
         tr("NorthSeek — %1%2").arg(plan->name, cfg.simulated ? tr(" (simulated bench)") : QString()));
-    logInfo(QStringLiteral("info"), tr("Recording into %1").arg(sessionDir_));
+    logInfo(stream::EventKind::Info, tr("Recording into %1").arg(sessionDir_));
     updateActions();
     return true;
 }
@@ -535,7 +536,7 @@ bool MainWindow::openSession(const QString& path, QString* error) {
     connect(r, &xp::Replay::finished, this,
             [this](xp::Sequencer::State s, const QString& m) { onFinished(xp::Sequencer::stateName(s), m); });
     setWindowTitle(tr("NorthSeek — %1 (replay)").arg(QFileInfo(path).fileName()));
-    logInfo(QStringLiteral("info"), tr("Replaying %1 (%2 samples)").arg(path).arg(r->samples().size()));
+    logInfo(stream::EventKind::Info, tr("Replaying %1 (%2 samples)").arg(path).arg(r->samples().size()));
     if (!sessionDir_.isEmpty())
         addRecent(sessionDir_);
     onState(QStringLiteral("replay"));
@@ -737,7 +738,7 @@ void MainWindow::onFinished(const QString& state, const QString& message) {
                                                      .arg(lastEstimate_.heading_deg, 0, 'f', 2)
                                                      .arg(lastEstimate_.sigma_deg, 0, 'f', 2)
                                                : tr("no heading");
-    logInfo(state == QLatin1String("done") ? QStringLiteral("info") : QStringLiteral("error"),
+    logInfo(state == QLatin1String("done") ? stream::EventKind::Info : stream::EventKind::Error,
             tr("Finished: %1 — %2%3")
                 .arg(state, result, message.isEmpty() ? QString() : QStringLiteral(" (%1)").arg(message)));
     statusBar()->showMessage(tr("Finished: %1").arg(result), 15000);
@@ -786,32 +787,20 @@ void MainWindow::reanalyze(const QString& method) {
     if (replay_)
         samples = &replay_->samples();
     else if (experiment_ && experiment_->sequencer())
-        samples = &experiment_->sequencer()->dataSamples();
+        samples = &experiment_->sequencer()->recordedSamples();
     if (!samples || samples->empty()) {
         statusBar()->showMessage(tr("Nothing to analyze: run a plan or open a session first."), 8000);
         return;
     }
     const double lat = plan_->latitudeDeg();
-    HeadingEstimate e;
-    if (method == QLatin1String("continuous")) {
-        northfinding::ContinuousOptions o;
-        o.latitude_deg = lat;
-        e = northfinding::estimateContinuous(*samples, o);
-    } else {
-        const std::vector<PositionMean> means = northfinding::positionMeans(*samples);
-        if (method == QLatin1String("four-position"))
-            e = northfinding::estimateFourPosition(means, lat);
-        else if (method == QLatin1String("two-position"))
-            e = northfinding::estimateTwoPosition(means, lat);
-        else {
-            northfinding::FitOptions o;
-            o.latitude_deg = lat;
-            o.noise = devices_->sensorNoise();
-            e = northfinding::estimateFit(means, o);
-        }
-    }
+    // The whole stream as recorded, through the one analysis path (as `analyze` reads samples.csv).
+    const auto m = analysis::parseMethod(method.toStdString());
+    const HeadingEstimate e =
+        analysis::analyze(*samples, xp::planAnalysisOptions(runPlan_, lat, devices_->sensorNoise(),
+                                                            m.value_or(analysis::Method::Default)))
+            .first();
     if (!e.valid) {
-        logInfo(QStringLiteral("error"),
+        logInfo(stream::EventKind::Error,
                 tr("Re-analysis (%1) failed: %2").arg(method, QString::fromStdString(e.error)));
         compass_->setEstimate(e);
         return;
@@ -819,11 +808,11 @@ void MainWindow::reanalyze(const QString& method) {
     lastEstimate_ = e;
     compass_->setEstimate(e);
     rateAngle_->setEstimate(e);
-    logInfo(QStringLiteral("estimate"), tr("Re-analysis (%1, latitude %2°): heading %3° ± %4° (1σ)")
-                                            .arg(method)
-                                            .arg(lat)
-                                            .arg(e.heading_deg, 0, 'f', 3)
-                                            .arg(e.sigma_deg, 0, 'f', 3));
+    logInfo(stream::EventKind::Estimate, tr("Re-analysis (%1, latitude %2°): heading %3° ± %4° (1σ)")
+                                             .arg(method)
+                                             .arg(lat)
+                                             .arg(e.heading_deg, 0, 'f', 3)
+                                             .arg(e.sigma_deg, 0, 'f', 3));
 }
 
 void MainWindow::exportReport() {
@@ -867,14 +856,14 @@ void MainWindow::saveNotesToSession() {
     }
 }
 
-void MainWindow::logEvent(const xp::Event& e) {
+void MainWindow::logEvent(const stream::Event& e) {
     auto* item = new QTreeWidgetItem(log_);
     item->setText(0, std::isfinite(e.t_s) ? hms(e.t_s) : QStringLiteral("–"));
-    item->setText(1, e.kind);
+    item->setText(1, stream::eventKindName(e.kind));
     item->setText(2, e.position >= 0 ? QString::number(e.position + 1) : QString());
     item->setText(3, e.message);
     item->setToolTip(3, e.message);
-    if (e.kind == QLatin1String("fault") || e.kind == QLatin1String("error"))
+    if (e.isProblem())
         for (int c = 0; c < 4; ++c)
             item->setForeground(c, QColor(210, 50, 50));
     while (log_->topLevelItemCount() > kMaxLogRows)
@@ -882,8 +871,8 @@ void MainWindow::logEvent(const xp::Event& e) {
     log_->scrollToItem(item);
 }
 
-void MainWindow::logInfo(const QString& kind, const QString& message) {
-    xp::Event e;
+void MainWindow::logInfo(stream::EventKind kind, const QString& message) {
+    stream::Event e;
     e.t_s = stream_ && std::isfinite(stream_->lastT) ? stream_->lastT : kNaN;
     e.kind = kind;
     e.message = message;

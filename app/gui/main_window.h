@@ -4,7 +4,8 @@
 // whose layout is remembered. A live run (Experiment) and a replayed session (Replay) feed the same slots, so
 // both look the same.
 #include "core/experiment/experiment.h"
-#include "core/math/northfinding/heading_estimate.h"
+#include "core/experiment/replay.h"
+#include "core/stream/heading_estimate.h"
 
 #include <QMainWindow>
 
@@ -86,8 +87,8 @@ private:
     void saveNotesToSession();
     void reanalyze(const QString& method);
     void exportReport();
-    void logEvent(const northseek::experiment::Event& e);
-    void logInfo(const QString& kind, const QString& message);
+    void logEvent(const northseek::stream::Event& e);
+    void logInfo(northseek::stream::EventKind kind, const QString& message);
     void restoreLayout();
     void saveLayout();
 

@@ -3,28 +3,22 @@
 // folder and either device settings or "simulated bench" options, it starts the SimulatedBench (in-process,
 // over real pseudo-terminals, so the serial path is the real one) or opens the real ports, makes the drivers,
 // and wires
-//     drivers -> Sequencer -> { SessionWriter (own thread), live estimator, your slots }
-// It re-emits the sequencer's signals, so a view binds to one object whether the run is live or replayed
-// (Replay below feeds a recorded session through the same signals).
-#include "core/experiment/event.h"
+//     drivers -> Sequencer -> { SessionWriter (own thread), live estimate (core/analysis), your slots }
+// It is a StreamSource (core/stream) re-emitting the sequencer's stream, so a view binds to it exactly as to
+// a Replay (replay.h).
 #include "core/experiment/plan.h"
 #include "core/experiment/sequencer.h"
 #include "core/io/device_state.h"
 #include "core/io/gyro_source.h"
 #include "core/io/turntable.h"
-#include "core/math/noise_model.h"
-#include "core/math/northfinding/heading_estimate.h"
-#include "core/math/sample.h"
+#include "core/stream/heading_estimate.h"
+#include "core/stream/stream_source.h"
 
 #include <QJsonObject>
-#include <QObject>
 #include <QString>
 #include <QStringList>
-#include <QVector>
 
 #include <memory>
-#include <optional>
-#include <vector>
 
 namespace northseek::experiment {
 
@@ -67,16 +61,7 @@ struct ExperimentConfig {
     bool homeFirst = true; // home a turntable that reports no reference before the first move
 };
 
-// The `analyze` default on a session, used for the live estimate and the final result, so the result `run`
-// prints is what `northseek-cli analyze SESSION_DIR` prints: the N-position fit for positions plans, the
-// continuous-rotation regression for continuous plans. `samples` is the stream as recorded (all phases): the
-// estimators find the dwells themselves, exactly as they do in samples.csv.
-// With a noise model (the session's recorded sensor), positions plans use GLS with the model's dwell-mean
-// covariance, as `analyze --sensor` does.
-HeadingEstimate estimateForPlan(const Plan& plan, const std::vector<Sample>& samples, double latitudeDeg,
-                                const std::optional<NoiseModel>& noise = std::nullopt);
-
-class Experiment : public QObject {
+class Experiment : public stream::StreamSource {
     Q_OBJECT
 public:
     explicit Experiment(const ExperimentConfig& config, QObject* parent = nullptr);
@@ -89,9 +74,9 @@ public:
     void resume();
     void abort(const QString& reason = QString());
 
-    const ExperimentConfig& config() const { return m_config; }
+    const ExperimentConfig& config() const { return config_; }
     QString sessionDir() const;
-    Sequencer* sequencer() const { return m_seq.get(); }
+    Sequencer* sequencer() const { return seq_.get(); }
     Sequencer::State state() const;
     HeadingEstimate result() const;  // the final estimate (valid after finished(Done))
     QJsonObject resultJson() const;  // the `analyze` JSON of result() plus "session_dir" and "state"
@@ -99,56 +84,16 @@ public:
     bool isFinished() const;
 
 signals:
-    void stateChanged(northseek::experiment::Sequencer::State state,
-                      northseek::experiment::Sequencer::State previous);
-    void progress(int position, int count, double elapsedS, double remainingS);
-    void samplesReady(const QVector<northseek::Sample>& samples);
-    void eventRaised(const northseek::experiment::Event& event);
-    void estimateUpdated(const northseek::HeadingEstimate& estimate);
     void deviceStateChanged(const QString& device, northseek::io::DeviceState state, const QString& detail);
-    // After the session files are closed: everything is on disk when this arrives.
-    void finished(northseek::experiment::Sequencer::State state, const QString& message);
+    // finished() (StreamSource) comes after the session files are closed: everything is on disk then.
 
 private:
     struct Impl;
-    ExperimentConfig m_config;
-    std::unique_ptr<Sequencer> m_seq;
-    std::unique_ptr<Impl> d;
-};
+    void wireBench(); // bench_wiring.cpp: drivers <-> sequencer, homing, device states, identities
+    void finish(Sequencer::State state, const QString& message);
 
-// Feeds a recorded session (or a gyro log CSV) through the same signals as a live run: samples in batches,
-// the recorded events, the estimate after every completed position and at the end. Re-analysis with other
-// settings works on the same samples (estimateForPlan, or the northfinding functions directly).
-class Replay : public QObject {
-    Q_OBJECT
-public:
-    explicit Replay(QObject* parent = nullptr);
-    ~Replay() override;
-
-    // A session folder or a CSV; the latitude from the session / `# latitude_deg:` unless given (finite).
-    bool open(const QString& path, double latitudeDeg, QString* error);
-    // speed: simulated seconds per wall-clock second; 0 = as fast as possible. Emits finished(Done) at the
-    // end.
-    void play(double speed = 0.0);
-    void stop();
-
-    const std::vector<Sample>& samples() const;
-    const QVector<Event>& events() const;
-    const Plan& plan() const; // from session.json; for a CSV, inferred (positions or static)
-    double latitudeDeg() const;
-    QJsonObject sessionJson() const; // empty for a CSV
-    // The recorded sensor's noise model (session.json "sensor"), which the replayed estimates use.
-    std::optional<NoiseModel> sensorNoise() const;
-
-signals:
-    void progress(int position, int count, double elapsedS, double remainingS);
-    void samplesReady(const QVector<northseek::Sample>& samples);
-    void eventRaised(const northseek::experiment::Event& event);
-    void estimateUpdated(const northseek::HeadingEstimate& estimate);
-    void finished(northseek::experiment::Sequencer::State state, const QString& message);
-
-private:
-    struct Impl;
+    ExperimentConfig config_;
+    std::unique_ptr<Sequencer> seq_;
     std::unique_ptr<Impl> d;
 };
 

@@ -39,17 +39,17 @@ public:
     // the final state. Synchronous: no event loop needed.
     Sequencer::State run(Sequencer& seq, const Tick& tick = {});
 
-    double timeS() const { return m_t; }
-    const noise::GyroModel& gyro() const { return *m_gyro; }
-    const noise::TurntableModel& table() const { return *m_table; }
+    double timeS() const { return t_; }
+    const noise::GyroModel& gyro() const { return *gyro_; }
+    const noise::TurntableModel& table() const { return *table_; }
 
 private:
-    ModelBenchOptions m_opt;
-    std::unique_ptr<noise::GyroModel> m_gyro;
-    std::unique_ptr<noise::TurntableModel> m_table;
-    double m_t = 0.0;
-    std::uint64_t m_seq = 0;
-    bool m_moving = false; // a move/stop was commanded and has not been reported finished
+    ModelBenchOptions opt_;
+    std::unique_ptr<noise::GyroModel> gyro_;
+    std::unique_ptr<noise::TurntableModel> table_;
+    double t_ = 0.0;
+    std::uint64_t seq_ = 0;
+    bool moving_ = false; // a move/stop was commanded and has not been reported finished
 };
 
 } // namespace northseek::experiment

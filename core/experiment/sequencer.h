@@ -1,21 +1,17 @@
 #pragma once
-// The sequencer: the state machine that carries out a Plan. It knows nothing about ports; it is fed gyro
-// samples (addSamples) and turntable outcomes (moveFinished, moveFailed, tableAngle) and device faults, and
-// asks for moves (moveRequested, rotateRequested, stopRequested). Device time is the experiment clock:
-// warm-up, settle and dwell are counted on the samples' t_s, so a bench running 200x faster than real time
-// gives the same run, sooner. Every sample it passes on (samplesReady) carries its phase, position and table
-// angle.
-//
-//   idle -> connecting -> [warm-up] -> { moving -> settling -> dwelling }* -> computing -> done
-//   any running state -> paused (pause(), or a device fault) -> back to the interrupted position, repeated
-//   any -> failed (move error, no reconnect in time) | aborted (abort())
-#include "core/experiment/event.h"
+// The sequencer: the state machine that carries out a Plan, and the live StreamSource (core/stream). It knows
+// nothing about ports; it is fed gyro samples (addSamples) and turntable outcomes (moveFinished, moveFailed,
+// tableAngle) and device faults, and asks for moves (moveRequested, rotateRequested, stopRequested). Device
+// time is the experiment clock: warm-up, settle and dwell are counted on the samples' t_s, so a bench running
+// 200x faster than real time gives the same run, sooner. Every sample it passes on (samplesReady) carries its
+// phase, position and table angle. The states are stream::RunState (core/stream/run_state.h).
 #include "core/experiment/plan.h"
-#include "core/math/northfinding/heading_estimate.h"
-#include "core/math/sample.h"
+#include "core/stream/event.h"
+#include "core/stream/heading_estimate.h"
+#include "core/stream/run_state.h"
+#include "core/stream/sample.h"
+#include "core/stream/stream_source.h"
 
-#include <QElapsedTimer>
-#include <QObject>
 #include <QSet>
 #include <QTimer>
 #include <QVector>
@@ -23,27 +19,12 @@
 #include <functional>
 #include <vector>
 
-// Qt 6 registers the argument types of signals itself (moc), so no Q_DECLARE_METATYPE here: the io room may
-// declare Sample's and a second declaration would not compile.
 namespace northseek::experiment {
 
-class Sequencer : public QObject {
+class Sequencer : public stream::StreamSource {
     Q_OBJECT
 public:
-    enum class State {
-        Idle,
-        Connecting,
-        WarmUp,
-        Moving,
-        Settling,
-        Dwelling,
-        Computing,
-        Done,
-        Paused,
-        Failed,
-        Aborted
-    };
-    Q_ENUM(State)
+    using State = stream::RunState;
 
     // Heading from the data-phase samples so far (`final` true once, at the end). The experiment facade
     // passes the north-finding estimator; without one the sequencer still runs and records, but estimates
@@ -60,27 +41,30 @@ public:
     explicit Sequencer(const Plan& plan, const Options& options, QObject* parent = nullptr);
     Sequencer(const Plan& plan, QObject* parent = nullptr);
 
-    State state() const { return m_state; }
-    static QString stateName(State s); // "idle", "connecting", "warm-up", "moving", ... as in events.csv
-    bool isRunning() const;            // neither idle nor finished
-    bool isFinished() const;           // done, failed or aborted
-    const Plan& plan() const { return m_plan; }
-    const std::vector<PlanStep>& steps() const { return m_steps; }
-    int currentPosition() const { return m_step; } // index into steps(); -1 before the first
-    HeadingEstimate lastEstimate() const { return m_estimate; }
-    QString finishMessage() const { return m_finishMessage; }
-    double lastTimeS() const { return m_lastT; } // gyro time of the last sample (NaN before any)
-    double elapsedS() const;                     // gyro time since the first recorded sample
-    double remainingS() const;                   // gyro time the plan still needs (without table travel)
-    const std::vector<Sample>& dataSamples() const { return m_data; }       // every dwell-phase sample so far
-    const std::vector<Sample>& recordedSamples() const { return m_stream; } // everything emitted so far
+    State state() const { return state_; }
+    static QString stateName(State s) { return stream::runStateName(s); } // as in events.csv
+    bool isRunning() const;                                               // neither idle nor finished
+    bool isFinished() const;                                              // done, failed or aborted
+    const Plan& plan() const { return plan_; }
+    const std::vector<PlanStep>& steps() const { return steps_; }
+    int currentPosition() const { return step_; } // index into steps(); -1 before the first
+    HeadingEstimate lastEstimate() const { return estimate_; }
+    QString finishMessage() const { return finishMessage_; }
+    double lastTimeS() const { return lastT_; } // gyro time of the last sample (NaN before any)
+    double elapsedS() const;                    // gyro time since the first recorded sample
+    double remainingS() const;                  // gyro time the plan still needs (without table travel)
+    const std::vector<Sample>& recordedSamples() const { return stream_; } // everything emitted so far
+    std::vector<Sample> dataSamples() const; // the dwell-phase samples among them (a copy)
     // White-noise extrapolation of the live sigma to the plan's target: T * (sigma / target)^2 - T, from
     // sigma = ARW sqrt(2/T) / A (METHOD.md section 4). NaN without a target or an estimate.
     double timeToTargetS() const;
 
 public slots:
-    void start();            // idle -> connecting
-    void devicesConnected(); // connecting -> warm-up or the first move
+    void start(); // idle -> connecting
+    // connecting -> homing: the bench homes the turntable before the first move. The connect timeout stops;
+    // the move timeout bounds the homing instead (a long homing is not a connection that failed).
+    void homingStarted();
+    void devicesConnected(); // connecting or homing -> warm-up or the first move
     void addSamples(const QVector<northseek::Sample>& raw);
     void
     moveFinished(double tableDeg); // the table reports it reached the last requested target (at tableDeg)
@@ -96,17 +80,9 @@ public slots:
     // settle or dwell the position is done again, so every dwell is one contiguous stretch of data.
     void dataGap(double t_s, qint64 missedSamples);
     // An event from elsewhere (driver warnings), stamped with the experiment clock and the current position.
-    void note(const QString& kind, const QString& message);
+    void note(northseek::stream::EventKind kind, const QString& message);
 
 signals:
-    void stateChanged(northseek::experiment::Sequencer::State state,
-                      northseek::experiment::Sequencer::State previous);
-    void progress(int position, int count, double elapsedS, double remainingS);
-    void samplesReady(const QVector<northseek::Sample>& samples);
-    void eventRaised(const northseek::experiment::Event& event);
-    void estimateUpdated(const northseek::HeadingEstimate& estimate);
-    // Once, on done/failed/aborted. `message` says why for failed/aborted.
-    void finished(northseek::experiment::Sequencer::State state, const QString& message);
     // Commands for the bench.
     void moveRequested(double tableDeg);
     void rotateRequested(double rateDps);
@@ -114,7 +90,7 @@ signals:
 
 private:
     void setState(State s);
-    void raise(const QString& kind, const QString& message, int position = -1);
+    void raise(stream::EventKind kind, const QString& message, int position = -1);
     void beginStep(int step);
     void beginData();
     void stepDataDone();
@@ -126,38 +102,37 @@ private:
     void markAndRoute(Sample& s);
     bool settleSteady() const;
     void updateEstimate(bool final);
-    double now() const { return m_lastT; }
+    double now() const { return lastT_; }
 
-    Plan m_plan;
-    Options m_opt;
-    std::vector<PlanStep> m_steps;
-    State m_state = State::Idle;
-    State m_pausedFrom = State::Idle;
-    bool m_userPaused = false;
-    QSet<QString> m_lost;
-    int m_step = -1;
-    double m_tableDeg;          // last known table angle
-    double m_phaseStartT = 0.0; // gyro time the current warm-up/settle/dwell began (first sample)
-    bool m_phaseStarted = false;
-    double m_firstT = 0.0;
-    bool m_haveFirst = false;
-    double m_lastT;
-    double m_dt = 0.0;           // last sample interval, s
-    double m_rotateStartT = 0.0; // continuous: gyro time of the first sample after the rotate command
-    double m_rotateStartDeg = 0.0;
-    bool m_rotating = false;
-    bool m_rotateStarted = false;
-    double m_lastProgressT = -1e300;
-    double m_lastLiveEstimateT = 0.0;
-    std::vector<double> m_settleRates; // settle_detect: rates since the settle began
-    std::vector<Sample> m_data;
-    std::vector<Sample> m_stream;
-    QVector<Sample> m_out; // marked samples of the batch being processed, not yet emitted
-    int m_positionsDone = 0;
-    HeadingEstimate m_estimate;
-    QString m_finishMessage;
-    QTimer m_deadline; // connect / reconnect / move timeouts, host time
-    QString m_deadlineWhat;
+    Plan plan_;
+    Options opt_;
+    std::vector<PlanStep> steps_;
+    State state_ = State::Idle;
+    State pausedFrom_ = State::Idle;
+    bool userPaused_ = false;
+    QSet<QString> lost_;
+    int step_ = -1;
+    double tableDeg_;          // last known table angle
+    double phaseStartT_ = 0.0; // gyro time the current warm-up/settle/dwell began (first sample)
+    bool phaseStarted_ = false;
+    double firstT_ = 0.0;
+    bool haveFirst_ = false;
+    double lastT_;
+    double dt_ = 0.0;           // last sample interval, s
+    double rotateStartT_ = 0.0; // continuous: gyro time of the first sample after the rotate command
+    double rotateStartDeg_ = 0.0;
+    bool rotating_ = false;
+    bool rotateStarted_ = false;
+    double lastProgressT_ = -1e300;
+    double lastLiveEstimateT_ = 0.0;
+    std::vector<double> settleRates_; // settle_detect: rates since the settle began
+    std::vector<Sample> stream_;
+    QVector<Sample> out_; // marked samples of the batch being processed, not yet emitted
+    int positionsDone_ = 0;
+    HeadingEstimate estimate_;
+    QString finishMessage_;
+    QTimer deadline_; // connect / reconnect / move timeouts, host time
+    QString deadlineWhat_;
 };
 
 } // namespace northseek::experiment

@@ -1,6 +1,6 @@
 #pragma once
 // One gyro reading as a driver delivers it, before the experiment adds table angle and phase. Plain C++.
-#include "core/math/sample.h"
+#include "core/stream/sample.h"
 
 #include <cstdint>
 #include <limits>

@@ -4,7 +4,7 @@
 // plus the extensions (valid, error, diagnostics, sigma_basis, ...). Used by `analyze`, `run` output and
 // session.json. Non-finite numbers are written as null (JSON has no NaN).
 #include "core/math/noise_model.h"
-#include "core/math/northfinding/heading_estimate.h"
+#include "core/stream/heading_estimate.h"
 
 #include <QJsonArray>
 #include <QJsonObject>

@@ -4,7 +4,7 @@
 // columns t_s, rate_dps [, table_deg, temp_c, phase, position]. A single unnamed column is a static
 // recording.
 #include "core/math/huge_page_allocator.h"
-#include "core/math/sample.h"
+#include "core/stream/sample.h"
 
 #include <functional>
 #include <map>

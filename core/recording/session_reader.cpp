@@ -87,7 +87,7 @@ std::optional<RecordedSensor> recordedSensor(const QJsonObject& session) {
     return r;
 }
 
-bool readSessionEvents(const QString& dir, QVector<experiment::Event>* out, QString* error,
+bool readSessionEvents(const QString& dir, QVector<stream::Event>* out, QString* error,
                        QStringList* skipped) {
     const QString path = QDir(dir).filePath(QLatin1String(kEventsCsv));
     QFile f(path);
@@ -120,7 +120,7 @@ bool readSessionEvents(const QString& dir, QVector<experiment::Event>* out, QStr
                              .arg(fields.size()));
             continue;
         }
-        experiment::Event e;
+        stream::Event e;
         bool ok = true;
         e.t_s = fields[0].isEmpty() ? std::numeric_limits<double>::quiet_NaN() : fields[0].toDouble(&ok);
         const QDateTime host = QDateTime::fromString(fields[1], Qt::ISODateWithMs);
@@ -129,7 +129,12 @@ bool readSessionEvents(const QString& dir, QVector<experiment::Event>* out, QStr
             continue;
         }
         e.host_ms = host.toMSecsSinceEpoch();
-        e.kind = fields[2];
+        const std::optional<stream::EventKind> kind = stream::parseEventKind(fields[2]);
+        if (!kind) {
+            skip(lineNo, QStringLiteral("unknown kind '%1'").arg(fields[2]));
+            continue;
+        }
+        e.kind = *kind;
         e.position = fields[3].isEmpty() ? -1 : fields[3].toInt(&ok);
         if (!ok) {
             skip(lineNo, QStringLiteral("bad position field"));

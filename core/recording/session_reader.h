@@ -2,8 +2,8 @@
 // Reading a session folder back: session.json and events.csv here; samples.csv through readGyroLog
 // (core/recording/gyro_log.h), which understands session folders. Tolerates what a crash leaves behind: a
 // last line without its newline is ignored, a session.json still saying "running" is reported as such.
-#include "core/experiment/event.h"
 #include "core/math/noise_model.h"
+#include "core/stream/event.h"
 
 #include <QJsonObject>
 #include <QString>
@@ -35,7 +35,7 @@ bool readSessionInfo(const QString& dir, SessionInfo* out, QString* error);
 // events.csv; complete rows only. A malformed complete row is skipped rather than fatal, so that one damaged
 // line does not cost the other events (nor a replay or report of the session); each skipped row is described
 // in *skipped ("events.csv:12: bad time field"), when given. False only when the file cannot be read.
-bool readSessionEvents(const QString& dir, QVector<experiment::Event>* out, QString* error,
+bool readSessionEvents(const QString& dir, QVector<stream::Event>* out, QString* error,
                        QStringList* skipped = nullptr);
 
 } // namespace northseek::recording

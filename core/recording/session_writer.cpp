@@ -96,12 +96,12 @@ void appendSampleRow(QByteArray& out, const Sample& s) {
         appendInt(out, s.position);
 }
 
-void appendEventRow(QByteArray& out, const experiment::Event& e) {
+void appendEventRow(QByteArray& out, const stream::Event& e) {
     appendDouble(out, e.t_s);
     out.append(',');
     out.append(QDateTime::fromMSecsSinceEpoch(e.host_ms, Qt::UTC).toString(Qt::ISODateWithMs).toUtf8());
     out.append(',');
-    appendCsvText(out, e.kind);
+    appendCsvText(out, stream::eventKindName(e.kind));
     out.append(',');
     if (e.position >= 0)
         appendInt(out, e.position);
@@ -118,7 +118,7 @@ struct SessionWriter::Impl {
     std::condition_variable wake;
     bool stopping = false;
     std::vector<Sample> pendingSamples;
-    std::vector<experiment::Event> pendingEvents;
+    std::vector<stream::Event> pendingEvents;
     std::optional<QJsonObject> pendingSession;
     QString firstError;
     SessionWriterStats stats;
@@ -132,7 +132,7 @@ struct SessionWriter::Impl {
     // Moves what is queued out under the lock and writes it without holding it.
     void drain() {
         std::vector<Sample> s;
-        std::vector<experiment::Event> e;
+        std::vector<stream::Event> e;
         std::optional<QJsonObject> session;
         {
             std::lock_guard<std::mutex> lock(mutex);
@@ -254,7 +254,7 @@ void SessionWriter::append(const QVector<Sample>& samples) {
     d->pendingSamples.insert(d->pendingSamples.end(), samples.cbegin(), samples.cend());
 }
 
-void SessionWriter::append(const experiment::Event& event) {
+void SessionWriter::append(const stream::Event& event) {
     std::lock_guard<std::mutex> lock(d->mutex);
     d->pendingEvents.push_back(event);
 }

@@ -4,9 +4,9 @@
 // every 250 ms, each batch one write(2) to the kernel, so a crash or kill -9 loses at most the last quarter
 // second and every complete row stays readable. Numbers are written in their shortest round-trip form:
 // reading the file back gives bit-identical doubles, so re-analysis equals the live analysis.
-#include "core/experiment/event.h"
 #include "core/math/noise_model.h"
-#include "core/math/sample.h"
+#include "core/stream/event.h"
+#include "core/stream/sample.h"
 
 #include <QJsonObject>
 #include <QString>
@@ -33,7 +33,7 @@ void appendSampleRow(QByteArray& out, const Sample& s);
 // file it was given as, and its noise model.
 QJsonObject sensorJson(const QString& name, const QString& spec, const NoiseModel& noise);
 // One events.csv row without the newline (message quoted as CSV needs).
-void appendEventRow(QByteArray& out, const experiment::Event& e);
+void appendEventRow(QByteArray& out, const stream::Event& e);
 
 struct SessionWriterStats {
     qint64 samples = 0; // rows handed to the kernel
@@ -57,7 +57,7 @@ public:
 
     // Thread-safe and non-blocking: queue for the writer thread.
     void append(const QVector<Sample>& samples);
-    void append(const experiment::Event& event);
+    void append(const stream::Event& event);
     // Replace session.json (atomically, QSaveFile) with `session` on the writer thread.
     void updateSession(const QJsonObject& session);
 

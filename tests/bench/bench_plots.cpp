@@ -1,7 +1,7 @@
 // Redraw cost of the rate-vs-time plot against the number of stored samples: with the min/max pyramid it
 // should depend on the plot's width, not on the data (10 k ... 25 M samples = 7 h at 1 kHz).
 //   northseek-bench --benchmark_filter='Plot|Pyramid'
-#include "core/math/sample.h"
+#include "core/stream/sample.h"
 #include "widgets/plots/minmax_pyramid.h"
 #include "widgets/plots/rate_time_plot.h"
 

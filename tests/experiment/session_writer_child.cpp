@@ -46,10 +46,10 @@ int main(int argc, char** argv) {
         }
         if (!batch.isEmpty()) {
             w.append(batch);
-            northseek::experiment::Event e;
+            northseek::stream::Event e;
             e.t_s = batch.last().t_s;
             e.host_ms = QDateTime::currentMSecsSinceEpoch();
-            e.kind = QStringLiteral("info");
+            e.kind = northseek::stream::EventKind::Info;
             e.message = QStringLiteral("batch, with a comma and \"quotes\"");
             w.append(e);
             std::printf("%llu %.17g\n", static_cast<unsigned long long>(batch.last().seq), batch.last().t_s);

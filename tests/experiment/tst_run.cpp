@@ -2,6 +2,7 @@
 // sequencer, recorder), `analyze` on the session it wrote, kill -9 in the middle of a run, a gyro hang-up
 // fault, SIGINT, `simulate`, and Replay of a recorded session.
 #include "core/experiment/experiment.h"
+#include "core/experiment/replay.h"
 #include "core/math/noise/sensor_spec.h"
 #include "core/recording/gyro_log.h"
 #include "core/recording/session_reader.h"
@@ -81,17 +82,18 @@ QJsonObject fourPositions(double dwell, double settle) {
                        {"settle_s", settle}};
 }
 
-QVector<experiment::Event> events(const QString& dir) {
-    QVector<experiment::Event> ev;
+QVector<stream::Event> events(const QString& dir) {
+    QVector<stream::Event> ev;
     QString error;
     if (!recording::readSessionEvents(dir, &ev, &error))
         qWarning("%s", qPrintable(error));
     return ev;
 }
 
-bool hasEvent(const QVector<experiment::Event>& ev, const QString& kind, const QString& text) {
+bool hasEvent(const QVector<stream::Event>& ev, const QString& kind,
+              const QString& text) { // kind as in events.csv
     for (const auto& e : ev)
-        if (e.kind == kind && e.message.contains(text))
+        if (stream::eventKindName(e.kind) == kind && e.message.contains(text))
             return true;
     return false;
 }
@@ -235,7 +237,7 @@ private slots:
         const auto ev = events(dir);
         int faultPosition = -2;
         for (const auto& e : ev)
-            if (e.kind == QLatin1String("fault") && faultPosition == -2)
+            if (e.kind == stream::EventKind::Fault && faultPosition == -2)
                 faultPosition = e.position;
         QVERIFY2(faultPosition >= 0, "no fault event during a position");
         QVERIFY(hasEvent(ev, "recovery", "gyro"));
@@ -445,7 +447,7 @@ private slots:
         connect(&replay, &experiment::Replay::samplesReady, this,
                 [&n](const QVector<Sample>& b) { n += b.size(); });
         connect(&replay, &experiment::Replay::eventRaised, this,
-                [&events](const experiment::Event&) { ++events; });
+                [&events](const stream::Event&) { ++events; });
         connect(&replay, &experiment::Replay::estimateUpdated, this,
                 [&last](const HeadingEstimate& e) { last = e; });
         QSignalSpy done(&replay, &experiment::Replay::finished);
@@ -465,7 +467,7 @@ private slots:
         experiment::Replay damaged;
         QVERIFY2(damaged.open(tmp.filePath("s"), std::nan(""), &error), qPrintable(error));
         QCOMPARE(damaged.events().size(), replay.events().size() + 1);
-        QCOMPARE(damaged.events().first().kind, QStringLiteral("error"));
+        QCOMPARE(damaged.events().first().kind, stream::EventKind::Error);
         QVERIFY2(damaged.events().first().message.startsWith("event log row skipped: ") &&
                      damaged.events().first().message.endsWith(": bad time field"),
                  qPrintable(damaged.events().first().message));

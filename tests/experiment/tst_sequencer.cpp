@@ -3,6 +3,7 @@
 // abort, failures with reasons, continuous rotation, warm-up, settle detection.
 #include "core/experiment/experiment.h"
 #include "core/experiment/model_bench.h"
+#include "core/experiment/plan_analysis.h"
 #include "core/experiment/sequencer.h"
 
 #include <QSignalSpy>
@@ -14,6 +15,7 @@
 using namespace northseek;
 using namespace northseek::experiment;
 using State = Sequencer::State;
+using northseek::stream::Event;
 
 namespace {
 
@@ -66,7 +68,7 @@ struct Recorder {
     }
     bool hasEvent(const QString& kind, const QString& text) const {
         for (const Event& e : events)
-            if (e.kind == kind && e.message.contains(text))
+            if (stream::eventKindName(e.kind) == kind && e.message.contains(text))
                 return true;
         return false;
     }

@@ -132,7 +132,7 @@ private slots:
         SessionWriter w;
         QString error;
         QVERIFY(w.open(dir, QJsonObject{{"state", "running"}}, {}, &error));
-        QVector<experiment::Event> in;
+        QVector<stream::Event> in;
         const QStringList messages{"plain",
                                    "with, comma",
                                    "with \"quotes\", and comma",
@@ -140,17 +140,17 @@ private slots:
                                    "",
                                    QString::fromUtf8("Grad ° and 北")};
         for (int i = 0; i < messages.size(); ++i) {
-            experiment::Event e;
+            stream::Event e;
             e.t_s = i == 0 ? std::nan("") : 0.1 * i;
             e.host_ms = 1765700000000LL + i * 1001;
-            e.kind = i % 2 ? "fault" : "state";
+            e.kind = i % 2 ? stream::EventKind::Fault : stream::EventKind::State;
             e.position = i - 1;
             e.message = messages[i];
             in.append(e);
             w.append(e);
         }
         QVERIFY(w.close(&error));
-        QVector<experiment::Event> out;
+        QVector<stream::Event> out;
         QVERIFY2(readSessionEvents(dir, &out, &error), qPrintable(error));
         QCOMPARE(out.size(), in.size());
         for (int i = 0; i < in.size(); ++i) {
@@ -176,7 +176,7 @@ private slots:
                 "x,2026-12-14T10:00:03.000Z,info,,bad gyro time\n"  // time
                 "0.9,2026-12-14T10:00:04.000Z,fault,1,\"gyro, silent\"\n");
         f.close();
-        QVector<experiment::Event> events;
+        QVector<stream::Event> events;
         QStringList skipped;
         QString error;
         QVERIFY2(readSessionEvents(tmp.path(), &events, &error, &skipped), qPrintable(error));
@@ -308,7 +308,7 @@ private slots:
                  qPrintable(QStringLiteral("recorded up to %1, child had handed over %2")
                                 .arg(lastRecorded)
                                 .arg(reportedSeq)));
-        QVector<experiment::Event> events;
+        QVector<stream::Event> events;
         QString error;
         QVERIFY2(readSessionEvents(dir, &events, &error), qPrintable(error));
         QVERIFY(!events.isEmpty());

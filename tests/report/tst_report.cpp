@@ -3,9 +3,9 @@
 // bad inputs answered with one clear line and exit code 3.
 #include "widgets/report/report.h"
 
-#include "core/experiment/event.h"
-#include "core/math/sample.h"
 #include "core/recording/session_writer.h"
+#include "core/stream/event.h"
+#include "core/stream/sample.h"
 
 #include <QApplication>
 #include <QDir>
@@ -34,7 +34,7 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kEarthRateDps = 7.292115e-5 * 180.0 / kPi;
 using northseek::Phase;
 using northseek::Sample;
-namespace experiment = northseek::experiment;
+namespace stream = northseek::stream;
 namespace recording = northseek::recording;
 
 struct Fixture {
@@ -42,11 +42,11 @@ struct Fixture {
     int positions = 0;
 };
 
-experiment::Event event(double t, const char* kind, int position, const char* message) {
-    experiment::Event e;
+stream::Event event(double t, const char* kind, int position, const char* message) {
+    stream::Event e;
     e.t_s = t;
     e.host_ms = 1765704600000 + qint64(t * 1000.0); // 2026-12-14T09:30:00Z + t
-    e.kind = QLatin1String(kind);
+    e.kind = *stream::parseEventKind(QString::fromLatin1(kind));
     e.position = position;
     e.message = QLatin1String(message);
     return e;

@@ -2,7 +2,7 @@
 // A compass card showing the estimated heading of the sensitive axis (table at 0), its 1-sigma and 95 %
 // uncertainty wedges, and the numbers: heading, sigma and the 95 % interval. Painted with QPainter only, so
 // it renders as vectors onto any device (renderTo) and works offscreen.
-#include "core/math/northfinding/heading_estimate.h"
+#include "core/stream/heading_estimate.h"
 
 #include <QWidget>
 

@@ -2,7 +2,7 @@
 // Heading convergence: the live estimate +- 1 sigma (band) against elapsed time on top, and below, on a log
 // axis, the estimator's sigma against the planner's predicted sigma and the target. The heading is unwrapped
 // so an estimate near north does not jump between 359 and 1 deg.
-#include "core/math/northfinding/heading_estimate.h"
+#include "core/stream/heading_estimate.h"
 #include "widgets/plots/plot_widget.h"
 
 #include <memory>

@@ -2,8 +2,8 @@
 // Rate against table angle: per-position means with 95 % error bars against the fitted sinusoid
 // w(theta) = A cos(psi + theta) + b (METHOD.md section 2), optionally the raw dwell samples (thinned to a
 // bounded number), and a residual strip (mean minus model) below.
-#include "core/math/northfinding/heading_estimate.h"
-#include "core/math/sample.h"
+#include "core/stream/heading_estimate.h"
+#include "core/stream/sample.h"
 #include "widgets/plots/plot_widget.h"
 #include "widgets/plots/rate_time_plot.h" // RateUnit
 

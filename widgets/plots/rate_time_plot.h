@@ -4,7 +4,7 @@
 // min/max pyramid and every redraw draws at most two points per pixel column of the visible range; wheel zoom
 // and drag (time axis) re-decimate. The rate axis follows the visible data. Double-click: show everything
 // again.
-#include "core/math/sample.h"
+#include "core/stream/sample.h"
 #include "widgets/plots/plot_widget.h"
 
 #include <cstddef>

@@ -1,9 +1,9 @@
 #include "widgets/report/report_model.h"
 
-#include "core/experiment/event.h"
+#include "core/analysis/analysis.h"
+#include "core/analysis/recorded_run.h"
 #include "core/math/allan/allan.h"
 #include "core/math/allan/noise_fit.h"
-#include "core/math/filter/heading_kalman.h"
 #include "core/math/filter/paper_rate_filter.h"
 #include "core/math/noise/sensor_spec.h"
 #include "core/math/northfinding/estimators.h"
@@ -13,6 +13,7 @@
 #include "core/recording/gyro_log.h"
 #include "core/recording/session_reader.h"
 #include "core/recording/session_writer.h"
+#include "core/stream/event.h"
 
 #include <QDateTime>
 #include <QDir>
@@ -144,7 +145,7 @@ void readEvents(const QString& dir, ReportModel* m) {
         m->notesForReader << QStringLiteral("The session has no events.csv.");
         return;
     }
-    QVector<experiment::Event> events;
+    QVector<stream::Event> events;
     QString error;
     QStringList skipped;
     if (!recording::readSessionEvents(dir, &events, &error, &skipped)) {
@@ -153,20 +154,44 @@ void readEvents(const QString& dir, ReportModel* m) {
     }
     for (const QString& s : skipped)
         m->notesForReader << QStringLiteral("A damaged event log row was left out: %1").arg(s);
-    for (const experiment::Event& e : events) {
+    for (const stream::Event& e : events) {
         EventRow r;
         r.t_s = e.t_s;
         r.wall = e.host_ms > 0
                      ? QDateTime::fromMSecsSinceEpoch(e.host_ms, Qt::UTC).toString(QStringLiteral("HH:mm:ss"))
                      : QString();
-        r.kind = e.kind;
+        r.kind = stream::eventKindName(e.kind);
         r.message = e.message;
         if (e.position >= 0)
             r.message = QStringLiteral("position %1: %2").arg(e.position).arg(e.message);
-        r.fault = e.kind == QLatin1String("fault") || e.kind == QLatin1String("error");
-        r.recovery = e.kind == QLatin1String("recovery");
+        r.fault = e.isProblem();
+        r.recovery = e.kind == stream::EventKind::Recovery;
         m->events.push_back(r);
     }
+}
+
+// The headline result: the session's "primary_method" when valid, else the first valid one in the order
+// METHOD.md recommends (the fit; the others are shown for comparison), else any valid one.
+void pickPrimary(ReportModel* m) {
+    m->primary = -1;
+    const QString preferred = pickString(m->session, {"primary_method", "method"});
+    for (size_t i = 0; i < m->methods.size(); ++i)
+        if (m->methods[i].estimate.valid &&
+            QString::fromStdString(m->methods[i].estimate.method) == preferred)
+            m->primary = int(i);
+    static const char* order[] = {"fit", "continuous", "kalman", "four-position", "two-position"};
+    for (const char* name : order) {
+        if (m->primary >= 0)
+            break;
+        for (size_t i = 0; i < m->methods.size(); ++i)
+            if (m->methods[i].estimate.valid && m->methods[i].estimate.method == name) {
+                m->primary = int(i);
+                break;
+            }
+    }
+    for (size_t i = 0; i < m->methods.size() && m->primary < 0; ++i)
+        if (m->methods[i].estimate.valid)
+            m->primary = int(i);
 }
 
 void readSession(const QJsonObject& s, ReportModel* m) {
@@ -266,25 +291,7 @@ void readSession(const QJsonObject& s, ReportModel* m) {
         mr.recorded = true;
         m->methods.push_back(mr);
     }
-    const QString preferred = pickString(s, {"primary_method", "method"});
-    for (size_t i = 0; i < m->methods.size(); ++i)
-        if (m->methods[i].estimate.valid &&
-            QString::fromStdString(m->methods[i].estimate.method) == preferred)
-            m->primary = int(i);
-    // The fit is the estimator METHOD.md recommends; the others are shown for comparison.
-    static const char* order[] = {"fit", "continuous", "kalman", "four-position", "two-position"};
-    for (const char* name : order) {
-        if (m->primary >= 0)
-            break;
-        for (size_t i = 0; i < m->methods.size(); ++i)
-            if (m->methods[i].estimate.valid && m->methods[i].estimate.method == name) {
-                m->primary = int(i);
-                break;
-            }
-    }
-    for (size_t i = 0; i < m->methods.size() && m->primary < 0; ++i)
-        if (m->methods[i].estimate.valid)
-            m->primary = int(i);
+    pickPrimary(m);
 }
 
 // Samples through the one gyro log reader (it understands session folders).
@@ -421,40 +428,28 @@ std::optional<NoiseModel> predictionNoise(const ReportModel& m) {
     return std::nullopt;
 }
 
-// Every method on the same samples. Recorded results (session.json) stay what the report shows; a recomputed
-// method is added when the session did not record it, and a disagreement is pointed out.
+// Every method on the same samples, through the one analysis path (what `analyze SESSION --method all`
+// prints). Recorded results (session.json, written by the same path at the end of the run) stay what the
+// report shows; a method the session did not record is added as recomputed, and a disagreement (a session
+// written by another version, or edited samples) is pointed out.
 void recomputeMethods(ReportModel* m) {
     if (m->samples.empty() || m->isStatic || !m->hasTable)
         return;
-    std::vector<HeadingEstimate> computed;
-    const double lat = m->latitude_deg;
-    const bool continuous = m->planScheme == QLatin1String("continuous");
-    if (continuous) {
-        northfinding::ContinuousOptions co;
-        co.latitude_deg = lat;
-        computed.push_back(northfinding::estimateContinuous(m->samples, co));
-    } else {
-        const std::vector<PositionMean> means = northfinding::positionMeans(m->samples);
-        northfinding::FitOptions fo;
-        fo.latitude_deg = lat;
-        if (const auto recorded = recording::recordedSensor(m->session)) // as the run weighed them
-            fo.noise = recorded->noise;
-        computed.push_back(northfinding::estimateFit(means, fo));
-        computed.push_back(northfinding::estimateFourPosition(means, lat));
-        computed.push_back(northfinding::estimateTwoPosition(means, lat));
+    analysis::AnalysisOptions o;
+    o.method = analysis::Method::All;
+    o.latitude_deg = m->latitude_deg;
+    if (const auto recorded = recording::recordedSensor(m->session)) // as the run weighed them
+        o.noise = recorded->noise;
+    o.shape = analysis::runShapeOf(m->session);
+    const analysis::AnalysisResult r = analysis::analyze(m->samples, o);
+    if (!r.error.empty()) {
+        m->notesForReader << QStringLiteral("The samples could not be re-analysed: %1")
+                                 .arg(QString::fromStdString(r.error));
+        return;
     }
-    if (const auto noise = predictionNoise(*m); noise && std::isfinite(lat)) {
-        filter::HeadingKalman::Options ko;
-        ko.latitude_deg = lat;
-        ko.noise = *noise;
-        ko.sample_interval_s = m->tau0_s;
-        const std::vector<char> mask = northfinding::dwellMask(m->samples);
-        computed.push_back(filter::HeadingKalman::smooth(m->samples, ko, 1.0, &mask).estimate);
-        computed.back().method = "kalman";
-    }
-    for (HeadingEstimate& e : computed) {
+    for (const HeadingEstimate& e : r.estimates) {
         const auto same = std::find_if(m->methods.begin(), m->methods.end(),
-                                       [&](const MethodResult& r) { return r.estimate.method == e.method; });
+                                       [&](const MethodResult& x) { return x.estimate.method == e.method; });
         if (same != m->methods.end()) {
             const HeadingEstimate& rec = same->estimate;
             if (rec.valid && e.valid) {

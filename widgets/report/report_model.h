@@ -2,8 +2,8 @@
 // What a report says, gathered once from a session folder; the document builder, the plots and the exports
 // all read this and nothing else. Internal to widgets/report (report.h is the public API).
 #include "core/math/noise_model.h"
-#include "core/math/northfinding/heading_estimate.h"
-#include "core/math/sample.h"
+#include "core/stream/heading_estimate.h"
+#include "core/stream/sample.h"
 
 #include <QJsonObject>
 #include <QString>

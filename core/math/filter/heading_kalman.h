@@ -6,8 +6,8 @@
 // rate noise). Linear, so a plain KF: it gives psi and its variance after every sample. Per-sample cost is
 // O(n^2) (scalar measurement, diagonal transition), n = 3 + M <= 9.
 #include "core/math/noise_model.h"
-#include "core/math/northfinding/heading_estimate.h"
-#include "core/math/sample.h"
+#include "core/stream/heading_estimate.h"
+#include "core/stream/sample.h"
 
 #include <Eigen/Core>
 

@@ -1,7 +1,7 @@
 #pragma once
-// One record of the data stream (ARCHITECTURE.md): what the gyro said, when (on the gyro's clock), and where the
-// table was. The recorder, the estimators, the Allan engine and the plots all consume these; replay produces them
-// from a file. Pure C++ so the math can take it as input.
+// One record of the data stream (ARCHITECTURE.md): what the gyro said, when (on the gyro's clock), and where
+// the table was. The recorder, the estimators, the Allan engine and the plots all consume these; replay
+// produces them from a file. Pure C++ so the math can take it as input.
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -12,13 +12,13 @@ namespace northseek {
 enum class Phase : std::uint8_t { Unknown = 0, Move, Settle, Dwell };
 
 struct Sample {
-    double t_s = 0.0;                                          // gyro clock, s
-    double rate_dps = 0.0;                                     // sensitive-axis rate, deg/s
+    double t_s = 0.0;                                            // gyro clock, s
+    double rate_dps = 0.0;                                       // sensitive-axis rate, deg/s
     double table_deg = std::numeric_limits<double>::quiet_NaN(); // table angle, deg (NaN: static / unknown)
-    double temp_c = std::numeric_limits<double>::quiet_NaN();  // sensor temperature, deg C (NaN: none)
+    double temp_c = std::numeric_limits<double>::quiet_NaN();    // sensor temperature, deg C (NaN: none)
     Phase phase = Phase::Unknown;
-    int position = -1;                                         // index into the plan's positions; -1: none
-    std::uint64_t seq = 0;                                     // sequence number as the stream numbered it
+    int position = -1;     // index into the plan's positions; -1: none
+    std::uint64_t seq = 0; // sequence number as the stream numbered it
 };
 
 inline constexpr std::string_view phaseName(Phase p) {

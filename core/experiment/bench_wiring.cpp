@@ -1,0 +1,125 @@
+// How the drivers and the sequencer meet (Experiment::wireBench): commands one way, samples, positions,
+// device states and identities the other. The way to the first move is explicit (BenchPhase): both devices
+// connect (bounded by the connect timeout), then a turntable without a reference is homed (the sequencer's
+// Homing state, bounded by the move timeout), then the sequencer owns the run.
+#include "core/experiment/experiment.h"
+#include "core/experiment/experiment_impl.h"
+#include "core/experiment/session_manifest.h"
+
+namespace northseek::experiment {
+
+using stream::EventKind;
+
+void Experiment::wireBench() {
+    Sequencer* seq = seq_.get();
+    io::Turntable* table = d->table.get();
+    io::GyroSource* gyro = d->gyro.get();
+
+    // Sequencer -> bench.
+    connect(seq, &Sequencer::moveRequested, table, [table](double deg) { table->moveAbsolute(deg); });
+    connect(seq, &Sequencer::rotateRequested, table, [table](double dps) { table->rotateAt(dps); });
+    connect(seq, &Sequencer::stopRequested, table, [table] { table->stop(); });
+
+    // Bench -> sequencer.
+    connect(gyro, &io::GyroSource::readingsReady, seq, [seq](const QVector<io::GyroReading>& r) {
+        QVector<Sample> s;
+        s.reserve(r.size());
+        for (const io::GyroReading& x : r)
+            s.append(x.toSample());
+        seq->addSamples(s);
+    });
+
+    // Both devices up: home the table when it has no reference (the heading is relative to the table's zero,
+    // so that zero must be the device's reference mark), else start.
+    auto advance = [this, seq] {
+        if (d->phase != BenchPhase::Connecting || !d->tableUp || !d->gyroUp)
+            return;
+        if (config_.homeFirst && !d->homed && !d->table->status().homed) {
+            d->phase = BenchPhase::Homing;
+            seq->homingStarted();
+            seq->note(EventKind::Move, QStringLiteral("homing the turntable"));
+            d->table->home();
+            return;
+        }
+        d->phase = BenchPhase::Ready;
+        seq->devicesConnected();
+    };
+    connect(table, &io::Turntable::moveFinished, seq, [this, seq](double deg) {
+        if (d->phase == BenchPhase::Homing) {
+            d->homed = true;
+            d->phase = BenchPhase::Ready;
+            seq->note(EventKind::Move, QStringLiteral("turntable homed (at %1 deg)").arg(deg, 0, 'f', 3));
+            seq->devicesConnected();
+            return;
+        }
+        seq->moveFinished(deg);
+    });
+    connect(table, &io::Turntable::positionChanged, seq, &Sequencer::tableAngle);
+    connect(table, &io::Turntable::error, seq, [seq, table](const QString& m) {
+        // A lost link is a fault (stateChanged Reconnecting); any other error during a move or the homing
+        // ends the run.
+        const bool moving =
+            seq->state() == Sequencer::State::Moving || seq->state() == Sequencer::State::Homing;
+        if (table->state() == io::DeviceState::Connected && moving)
+            seq->moveFailed(m);
+        else
+            seq->note(EventKind::Fault, QStringLiteral("turntable: %1").arg(m));
+    });
+    auto onDevice = [this, seq, advance](const QString& name, io::DeviceState st, const QString& detail) {
+        emit deviceStateChanged(name, st, detail);
+        bool& up = name == QLatin1String("turntable") ? d->tableUp : d->gyroUp;
+        switch (st) {
+        case io::DeviceState::Connected:
+            up = true;
+            if (d->lost.remove(name) && d->phase == BenchPhase::Ready)
+                seq->deviceRestored(name);
+            advance();
+            break;
+        case io::DeviceState::Reconnecting:
+            up = false;
+            if (d->phase ==
+                BenchPhase::Homing) { // back to connecting (the sequencer too); home once both are up
+                d->phase = BenchPhase::Connecting;
+                seq->deviceLost(name, detail.isEmpty() ? QStringLiteral("link lost") : detail);
+            } else if (d->phase == BenchPhase::Ready && !d->lost.contains(name)) {
+                d->lost.insert(name);
+                seq->deviceLost(name, detail.isEmpty() ? QStringLiteral("link lost") : detail);
+            }
+            break;
+        case io::DeviceState::Failed:
+            up = false;
+            seq->fail(
+                QStringLiteral("%1: %2").arg(name, detail.isEmpty() ? QStringLiteral("failed") : detail));
+            break;
+        default:
+            break;
+        }
+    };
+    connect(table, &io::Turntable::stateChanged, this, [onDevice](io::DeviceState st, const QString& detail) {
+        onDevice(QStringLiteral("turntable"), st, detail);
+    });
+    connect(gyro, &io::GyroSource::stateChanged, this, [onDevice](io::DeviceState st, const QString& detail) {
+        onDevice(QStringLiteral("gyro"), st, detail);
+    });
+    auto onIdentity = [this](const QString& name, const io::DeviceIdentity& id) {
+        recordIdentity(&d->session, name, id);
+        d->writer.updateSession(d->session);
+    };
+    connect(table, &io::Turntable::identified, this,
+            [onIdentity](const io::DeviceIdentity& id) { onIdentity(QStringLiteral("turntable"), id); });
+    connect(gyro, &io::GyroSource::identified, this,
+            [onIdentity](const io::DeviceIdentity& id) { onIdentity(QStringLiteral("gyro"), id); });
+    auto logFrom = [seq](const QString& device, EventKind kind) {
+        return [seq, device, kind](const QString& m) {
+            seq->note(kind,
+                      m.startsWith(device + QLatin1Char(':')) ? m : QStringLiteral("%1: %2").arg(device, m));
+        };
+    };
+    connect(gyro, &io::GyroSource::warning, seq, logFrom(QStringLiteral("gyro"), EventKind::Info));
+    connect(gyro, &io::GyroSource::error, seq, logFrom(QStringLiteral("gyro"), EventKind::Fault));
+    connect(table, &io::Turntable::warning, seq, logFrom(QStringLiteral("turntable"), EventKind::Info));
+    connect(gyro, &io::GyroSource::gapDetected, seq,
+            [seq](double t, quint64 missed) { seq->dataGap(t, static_cast<qint64>(missed)); });
+}
+
+} // namespace northseek::experiment

@@ -1,0 +1,199 @@
+#include "core/experiment/replay.h"
+
+#include "core/analysis/recorded_run.h"
+#include "core/experiment/plan_analysis.h"
+#include "core/math/northfinding/dwell_tracker.h"
+
+#include <QElapsedTimer>
+#include <QFileInfo>
+#include <QTimer>
+
+#include <cmath>
+
+namespace northseek::experiment {
+
+using stream::Event;
+using stream::EventKind;
+
+struct Replay::Impl {
+    std::vector<Sample> samples;
+    QVector<Event> events;
+    Plan plan;
+    double latitude = NAN;
+    QJsonObject session;
+    std::optional<NoiseModel> noise; // the recorded sensor's
+    QTimer timer;
+    QElapsedTimer clock;
+    double speed = 0.0;
+    std::size_t next = 0; // next sample to emit
+    int nextEvent = 0;    // next event to emit
+    northfinding::DwellTracker dwells;
+    std::vector<Sample> data; // the stream so far (what the live estimator saw)
+    int positions = 0;        // dwells completed
+};
+
+namespace {
+
+// A bare CSV's plan: positions when the table moved, else a static recording.
+Plan inferredPlan(const QString& path, const std::vector<Sample>& samples) {
+    std::vector<double> angles;
+    for (const Sample& s : samples)
+        if (std::isfinite(s.table_deg) && (angles.empty() || angles.back() != s.table_deg))
+            angles.push_back(s.table_deg);
+    Plan p;
+    p.name = QFileInfo(path).completeBaseName();
+    if (angles.size() >= 2) {
+        p.scheme = Scheme::Positions;
+        p.positions_deg = angles;
+        p.dwell_s = 1.0;
+    } else {
+        p.scheme = Scheme::Static;
+        p.duration_s = samples.empty() ? 0.0 : samples.back().t_s - samples.front().t_s;
+    }
+    return p;
+}
+
+// An event is due once the stream has reached its time; one raised before any sample (t_s NaN) first.
+bool eventBefore(const Event& e, double t) {
+    return !std::isfinite(e.t_s) || e.t_s < t;
+}
+
+} // namespace
+
+Replay::Replay(QObject* parent) : StreamSource(parent), d(std::make_unique<Impl>()) {
+    connect(&d->timer, &QTimer::timeout, this, &Replay::tick);
+}
+
+Replay::~Replay() = default;
+
+const std::vector<Sample>& Replay::samples() const {
+    return d->samples;
+}
+const QVector<Event>& Replay::events() const {
+    return d->events;
+}
+const Plan& Replay::plan() const {
+    return d->plan;
+}
+double Replay::latitudeDeg() const {
+    return d->latitude;
+}
+std::optional<NoiseModel> Replay::sensorNoise() const {
+    return d->noise;
+}
+QJsonObject Replay::sessionJson() const {
+    return d->session;
+}
+
+bool Replay::open(const QString& path, double latitudeDeg, QString* error) {
+    auto failWith = [error](const QString& m) {
+        if (error)
+            *error = m;
+        return false;
+    };
+    auto opened = analysis::openRecordedRun(path);
+    if (auto* e = std::get_if<recording::LogError>(&opened))
+        return failWith(QString::fromStdString(e->message));
+    analysis::RecordedRun& run = std::get<analysis::RecordedRun>(opened);
+    d->samples = std::move(run.log.samples);
+    d->events.clear();
+    d->session = run.session;
+    d->noise.reset();
+    if (run.sensor)
+        d->noise = run.sensor->noise;
+    d->latitude = std::isfinite(latitudeDeg) ? latitudeDeg : run.latitude_deg;
+    if (run.isSession) {
+        QString e;
+        QStringList skipped;
+        if (!recording::readSessionEvents(path, &d->events, &e, &skipped))
+            return failWith(e);
+        // Damaged event rows are left out, and said so in the replayed log itself.
+        for (const QString& s : skipped) {
+            Event note;
+            note.kind = EventKind::Error;
+            note.message = QStringLiteral("event log row skipped: %1").arg(s);
+            d->events.prepend(note);
+        }
+        PlanResult p = parsePlan(run.session.value(QLatin1String("plan")).toObject());
+        if (!p)
+            return failWith(QStringLiteral("%1: session.json plan: %2").arg(path, p.error));
+        d->plan = *p.plan;
+    } else {
+        d->plan = inferredPlan(path, d->samples);
+    }
+    d->dwells = northfinding::DwellTracker(northfinding::dwellRuleFor(d->samples));
+    d->data.clear();
+    d->next = 0;
+    d->nextEvent = 0;
+    d->positions = 0;
+    return true;
+}
+
+void Replay::play(double speed) {
+    d->speed = speed > 0.0 ? speed : 1e30;
+    d->clock.start();
+    d->timer.start(speed > 0.0 ? 33 : 0);
+}
+
+void Replay::stop() {
+    d->timer.stop();
+}
+
+void Replay::emitUpTo(std::size_t end) {
+    const double t0 = d->samples.empty() ? 0.0 : d->samples.front().t_s;
+    const int steps = static_cast<int>(planSteps(d->plan).size());
+    while (d->next < end) {
+        // The batch runs to the next event's time (or `end`); the event follows the samples before it.
+        std::size_t stop = end;
+        while (d->nextEvent < d->events.size() &&
+               eventBefore(d->events[d->nextEvent], d->samples[d->next].t_s))
+            emit eventRaised(d->events[d->nextEvent++]);
+        if (d->nextEvent < d->events.size()) {
+            const double te = d->events[d->nextEvent].t_s;
+            stop = d->next;
+            while (stop < end && !(d->samples[stop].t_s > te))
+                ++stop;
+            if (stop == d->next) { // the event is due before the next sample
+                emit eventRaised(d->events[d->nextEvent++]);
+                continue;
+            }
+        }
+        bool dwellDone = false;
+        for (std::size_t i = d->next; i < stop; ++i) {
+            if (d->dwells.push(d->samples[i])) {
+                ++d->positions;
+                dwellDone = true;
+            }
+            d->data.push_back(d->samples[i]); // the estimators take the stream as recorded, like analyze
+        }
+        emit samplesReady(QVector<Sample>(d->samples.begin() + static_cast<long>(d->next),
+                                          d->samples.begin() + static_cast<long>(stop)));
+        d->next = stop;
+        if (dwellDone && d->positions >= 2 && d->plan.scheme == Scheme::Positions)
+            emit estimateUpdated(estimateForPlan(d->plan, d->data, d->latitude, d->noise));
+        const double tLast = d->samples[stop - 1].t_s;
+        emit progress(d->positions, steps, tLast - t0, d->samples.back().t_s - tLast);
+    }
+}
+
+void Replay::tick() {
+    // Emit what the recorded clock says is due, so a replay at speed X looks like the live run at accel X.
+    const double t0 = d->samples.empty() ? 0.0 : d->samples.front().t_s;
+    const double due = t0 + d->speed * static_cast<double>(d->clock.elapsed()) / 1000.0;
+    std::size_t end = d->next;
+    while (end < d->samples.size() && d->samples[end].t_s <= due)
+        ++end;
+    emitUpTo(end);
+    if (d->next < d->samples.size())
+        return;
+    d->timer.stop();
+    if (d->dwells.finish())
+        ++d->positions;
+    while (d->nextEvent < d->events.size())
+        emit eventRaised(d->events[d->nextEvent++]);
+    if (d->plan.scheme != Scheme::Static)
+        emit estimateUpdated(estimateForPlan(d->plan, d->data, d->latitude, d->noise));
+    emit finished(stream::RunState::Done, QString());
+}
+
+} // namespace northseek::experiment
