@@ -1,0 +1,244 @@
+// core/analysis: analyze() on streams with a known answer, and end to end: one session, every method, the
+// same heading from `northseek-cli analyze --method all`, session.json "results" and `northseek-cli report
+// --json` (issue #13).
+#include "core/analysis/analysis.h"
+#include "core/experiment/plan.h"
+#include "core/experiment/plan_analysis.h"
+#include "core/math/units.h"
+
+#include <QDir>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <cmath>
+#include <map>
+
+using namespace northseek;
+using analysis::Method;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// Noise-free dwells of w = A cos(psi + theta) + b (docs/METHOD.md section 2, table angle theta clockwise):
+// moves between them, 10 Hz.
+std::vector<Sample> positionsStream(double headingDeg, double latitudeDeg,
+                                    const std::vector<double>& angles) {
+    const double a = units::earthRateDegPerS * std::cos(latitudeDeg * kPi / 180.0);
+    std::vector<Sample> out;
+    double t = 0.0;
+    for (std::size_t k = 0; k < angles.size(); ++k) {
+        for (int i = 0; i < 300; ++i) {
+            Sample s;
+            s.t_s = t;
+            t += 0.1;
+            s.table_deg = angles[k];
+            s.phase = i < 20 ? Phase::Move : Phase::Dwell;
+            s.position = static_cast<int>(k);
+            // A tiny deterministic ripple so the dwells have a scatter (the fit infers its noise from it).
+            s.rate_dps = a * std::cos((headingDeg + angles[k]) * kPi / 180.0) + 0.002 + 1e-6 * ((i % 7) - 3);
+            s.seq = out.size();
+            out.push_back(s);
+        }
+    }
+    return out;
+}
+
+struct CliResult {
+    int code = -1;
+    QByteArray out, err;
+};
+
+CliResult cli(const QStringList& args) {
+    QProcess p;
+    p.start(QStringLiteral(NORTHSEEK_CLI_EXE), args);
+    CliResult r;
+    if (!p.waitForFinished(180000)) {
+        p.kill();
+        p.waitForFinished();
+        r.err = "timed out";
+        return r;
+    }
+    r.code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2;
+    r.out = p.readAllStandardOutput();
+    r.err = p.readAllStandardError();
+    return r;
+}
+
+std::map<QString, QJsonObject> byMethod(const QJsonArray& methods) {
+    std::map<QString, QJsonObject> m;
+    for (const QJsonValue& v : methods)
+        m[v.toObject().value(QLatin1String("method")).toString()] = v.toObject();
+    return m;
+}
+
+} // namespace
+
+class TestAnalysis : public QObject {
+    Q_OBJECT
+private slots:
+    void methodNamesRoundTrip() {
+        for (Method m : {Method::Default, Method::Fit, Method::TwoPosition, Method::FourPosition,
+                         Method::Kalman, Method::Continuous, Method::All})
+            QCOMPARE(analysis::parseMethod(analysis::methodName(m)), std::optional<Method>(m));
+        QVERIFY(!analysis::parseMethod("Fit"));
+        QVERIFY(!analysis::parseMethod(""));
+    }
+
+    void fitRecoversTheHeadingOfANoiseFreeStream() {
+        for (double heading : {0.0, 30.0, 179.0, 271.5}) {
+            analysis::AnalysisOptions o;
+            o.latitude_deg = 29.5;
+            o.drift = northfinding::DriftModel::None;
+            const auto r = analysis::analyze(positionsStream(heading, 29.5, {0, 90, 180, 270, 45, 135}), o);
+            QVERIFY2(r.error.empty(), r.error.c_str());
+            QCOMPARE(r.estimates.size(), std::size_t(1));
+            const HeadingEstimate& e = r.estimates.front();
+            QVERIFY2(e.valid, e.error.c_str());
+            QCOMPARE(e.method, std::string("fit"));
+            QVERIFY2(std::abs(std::remainder(e.heading_deg - heading, 360.0)) < 1e-3,
+                     qPrintable(QString::number(e.heading_deg)));
+        }
+    }
+
+    void allListsEveryMethodInOrder() {
+        analysis::AnalysisOptions o;
+        o.method = Method::All;
+        o.latitude_deg = 29.5;
+        const auto r = analysis::analyze(positionsStream(40.0, 29.5, {0, 90, 180, 270}), o);
+        QVERIFY(r.error.empty());
+        QVERIFY(!r.rotating);
+        QStringList names;
+        for (const HeadingEstimate& e : r.estimates)
+            names << QString::fromStdString(e.method);
+        QCOMPARE(names, QStringList({"fit", "two-position", "four-position", "kalman"}));
+        QVERIFY(r.best() != nullptr);
+        QCOMPARE(r.best()->method, std::string("fit"));
+        // Four positions 90 deg apart: the atan2 method is exact on noise-free data.
+        QVERIFY(std::abs(std::remainder(r.estimates[2].heading_deg - 40.0, 360.0)) < 1e-3);
+    }
+
+    void aContinuousShapeIsAnalysedAsARotation() {
+        analysis::AnalysisOptions o;
+        o.method = Method::All;
+        o.latitude_deg = 29.5;
+        o.shape = analysis::RunShape::Continuous;
+        const auto r = analysis::analyze(positionsStream(40.0, 29.5, {0, 90, 180, 270}), o);
+        QVERIFY(r.rotating);
+        QCOMPARE(r.estimates.size(), std::size_t(2));
+        QCOMPARE(r.estimates[0].method, std::string("continuous"));
+        QCOMPARE(r.estimates[1].method, std::string("kalman"));
+    }
+
+    void badInputIsAnErrorNotAHeading() {
+        analysis::AnalysisOptions o;
+        o.latitude_deg = 95.0;
+        auto samples = positionsStream(40.0, 29.5, {0, 90, 180, 270});
+        auto r = analysis::analyze(samples, o);
+        QVERIFY(!r.error.empty());
+        QVERIFY(r.estimates.empty());
+        QVERIFY(!r.first().valid);
+        o.latitude_deg = 29.5;
+        samples[500].rate_dps = std::nan("");
+        r = analysis::analyze(samples, o);
+        QVERIFY2(r.error.find("sample 500 ") != std::string::npos, r.error.c_str());
+        QVERIFY(r.estimates.empty());
+    }
+
+    void planDefaultIsTheFitForPositionsPlans() {
+        experiment::Plan plan;
+        plan.scheme = experiment::Scheme::Positions;
+        plan.positions_deg = {0, 90, 180, 270};
+        const auto samples = positionsStream(123.0, 45.0, plan.positions_deg);
+        const HeadingEstimate viaPlan = experiment::estimateForPlan(plan, samples, 45.0);
+        analysis::AnalysisOptions o;
+        o.method = Method::Fit;
+        o.latitude_deg = 45.0;
+        const HeadingEstimate viaFit = analysis::analyze(samples, o).first();
+        QVERIFY(viaPlan.valid && viaFit.valid);
+        QCOMPARE(viaPlan.method, std::string("fit"));
+        QCOMPARE(viaPlan.heading_deg, viaFit.heading_deg);
+        QCOMPARE(viaPlan.sigma_deg, viaFit.sigma_deg);
+    }
+
+    // One recorded session, three readers: they must agree on every method to 1e-6 deg.
+    void analyzeSessionAndReportAgree_data() {
+        QTest::addColumn<QString>("plan");
+        QTest::addColumn<QString>("sensor");
+        QTest::newRow("four-position, recorded sensor") << "four-position"
+                                                        << "scc1300";
+        QTest::newRow("continuous") << "continuous"
+                                    << "scc1300";
+    }
+    void analyzeSessionAndReportAgree() {
+        QFETCH(QString, plan);
+        QFETCH(QString, sensor);
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        QString planArg = plan;
+        if (plan == QLatin1String("continuous")) { // six revolutions: seconds, not an hour
+            planArg = dir.filePath(QStringLiteral("carousel.json"));
+            QFile f(planArg);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write(R"({"name": "carousel-6", "scheme": "continuous", "rate_dps": 6, "revolutions": 6,
+                        "settle_s": 2})");
+        }
+        const QString session = dir.filePath(QStringLiteral("s"));
+        const CliResult run =
+            cli({"run", "--plan", planArg, "--sim", "--sim-heading", "30", "--accel", "200", "--latitude",
+                 "29.5", "--sim-sensor", sensor, "--session-dir", session, "--json", "--quiet"});
+        QVERIFY2(run.code == 0, run.err.constData());
+        const CliResult analyzed = cli({"analyze", session, "--method", "all", "--json"});
+        QVERIFY2(analyzed.code == 0, analyzed.err.constData());
+        const QString reportJson = dir.filePath(QStringLiteral("r.json"));
+        const CliResult reported = cli({"report", session, "--json", reportJson, "--quiet"});
+        QVERIFY2(reported.code == 0, reported.err.constData());
+
+        QFile rf(reportJson), sf(QDir(session).filePath(QStringLiteral("session.json")));
+        QVERIFY(rf.open(QIODevice::ReadOnly) && sf.open(QIODevice::ReadOnly));
+        const auto fromAnalyze =
+            byMethod(QJsonDocument::fromJson(analyzed.out).object().value("methods").toArray());
+        const auto fromReport =
+            byMethod(QJsonDocument::fromJson(rf.readAll()).object().value("methods").toArray());
+        const auto fromSession =
+            byMethod(QJsonDocument::fromJson(sf.readAll()).object().value("results").toArray());
+        QVERIFY(fromAnalyze.size() >= 2);
+        int compared = 0;
+        for (const auto& [name, a] : fromAnalyze) {
+            QVERIFY2(fromReport.count(name), qPrintable(name));
+            const QJsonObject& r = fromReport.at(name);
+            QCOMPARE(r.value("valid").toBool(), a.value("valid").toBool());
+            if (!a.value("valid").toBool())
+                continue;
+            const double d =
+                std::remainder(r.value("heading_deg").toDouble() - a.value("heading_deg").toDouble(), 360.0);
+            QVERIFY2(std::abs(d) < 1e-6,
+                     qPrintable(QStringLiteral("%1: report - analyze = %2 deg").arg(name).arg(d)));
+            QVERIFY(std::abs(r.value("sigma_deg").toDouble() - a.value("sigma_deg").toDouble()) < 1e-6);
+            if (fromSession.count(name)) {
+                const double ds = std::remainder(fromSession.at(name).value("heading_deg").toDouble() -
+                                                     a.value("heading_deg").toDouble(),
+                                                 360.0);
+                QVERIFY2(std::abs(ds) < 1e-6,
+                         qPrintable(QStringLiteral("%1: session.json - analyze = %2").arg(name).arg(ds)));
+            }
+            ++compared;
+        }
+        QVERIFY(compared >= 2); // the default method and the Kalman filter at least
+        // The run printed the default method's heading; so does everything else.
+        const QJsonObject runJson = QJsonDocument::fromJson(run.out).object();
+        const QString primary = runJson.value("method").toString();
+        QVERIFY2(fromAnalyze.count(primary), qPrintable(primary));
+        QVERIFY(std::abs(std::remainder(runJson.value("heading_deg").toDouble() -
+                                            fromAnalyze.at(primary).value("heading_deg").toDouble(),
+                                        360.0)) < 1e-6);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestAnalysis)
+#include "tst_analysis.moc"
