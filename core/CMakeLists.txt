@@ -3,7 +3,7 @@
 # analysis/ (the one analysis path), experiment/ (plans, sequencer, bench wiring, replay).
 add_subdirectory(stream)
 add_subdirectory(math)
-northseek_add_rooms(io recording analysis experiment)
+northseek_add_rooms(io recording analysis experiment live)
 
 configure_file(version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/version.cpp @ONLY)
 add_library(northseek_core STATIC version.h ${CMAKE_CURRENT_BINARY_DIR}/version.cpp)
@@ -16,5 +16,5 @@ target_link_libraries(northseek_core PUBLIC
     $<TARGET_NAME_IF_EXISTS:northseek_codecs> $<TARGET_NAME_IF_EXISTS:northseek_io>
     $<TARGET_NAME_IF_EXISTS:northseek_emulators> $<TARGET_NAME_IF_EXISTS:northseek_recording>
     $<TARGET_NAME_IF_EXISTS:northseek_analysis>
-    $<TARGET_NAME_IF_EXISTS:northseek_experiment>)
+    $<TARGET_NAME_IF_EXISTS:northseek_experiment> $<TARGET_NAME_IF_EXISTS:northseek_live>)
 northseek_target_warnings(northseek_core)
