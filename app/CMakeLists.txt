@@ -20,11 +20,18 @@ add_executable(northseek-sim sim/main.cpp)
 target_link_libraries(northseek-sim PRIVATE northseek_core northseek_resources)
 northseek_target_warnings(northseek-sim)
 
-add_executable(northseek WIN32 gui/main.cpp gui/main_window.h gui/main_window.cpp)
-target_link_libraries(northseek PRIVATE northseek_widgets northseek_core northseek_resources
-                                        $<TARGET_NAME_IF_EXISTS:northseek_report>)
+# The window (a view of core/live's LiveView), one file per idea, as a library: the GUI and tst_app link it.
+add_library(northseek_gui STATIC gui/main_window.h gui/main_window.cpp gui/main_window_menus.cpp
+                                 gui/main_window_run.cpp gui/main_window_view.cpp)
+target_include_directories(northseek_gui PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(northseek_gui PUBLIC northseek_widgets northseek_core northseek_resources Qt6::Widgets
+                                           $<TARGET_NAME_IF_EXISTS:northseek_report>)
 # File > Export report exists only when the report writer is built (guarded by the target, nothing else).
-target_compile_definitions(northseek PRIVATE $<$<TARGET_EXISTS:northseek_report>:NORTHSEEK_HAVE_REPORT>)
+target_compile_definitions(northseek_gui PRIVATE $<$<TARGET_EXISTS:northseek_report>:NORTHSEEK_HAVE_REPORT>)
+northseek_target_warnings(northseek_gui)
+
+add_executable(northseek WIN32 gui/main.cpp)
+target_link_libraries(northseek PRIVATE northseek_gui northseek_widgets northseek_core northseek_resources)
 northseek_target_warnings(northseek)
 
 # Translations embed as :/i18n/northseek_<lang>.qm. lupdate scans the GUI's, widgets' and core's sources.

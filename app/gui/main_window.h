@@ -1,15 +1,22 @@
 #pragma once
 // The bench operator's window: device and plan panels, run controls, the live plots (rate vs time, rate vs
 // table angle, Allan deviation, heading convergence, compass), the event log and operator notes, in docks
-// whose layout is remembered. A live run (Experiment) and a replayed session (Replay) feed the same slots, so
-// both look the same.
+// whose layout is remembered. It is a view of a LiveView (core/live), which derives what is shown from the
+// stream; a live run (Experiment) and a replayed session (Replay) are both bound to it as one StreamSource,
+// so both look the same.
+//   main_window.cpp       construction, docks, layout, settings
+//   main_window_menus.cpp menus, actions, recent sessions
+//   main_window_run.cpp   start / pause / abort, open session, re-analysis, export, notes
+//   main_window_view.cpp  drawing LiveView's signals into the widgets and the status bar
 #include "core/experiment/experiment.h"
 #include "core/experiment/replay.h"
+#include "core/math/noise_model.h"
 #include "core/stream/heading_estimate.h"
 
 #include <QMainWindow>
 
 #include <memory>
+#include <optional>
 
 class QAction;
 class QActionGroup;
@@ -19,6 +26,9 @@ class QMenu;
 class QPlainTextEdit;
 class QTreeWidget;
 
+namespace northseek::live {
+class LiveView;
+}
 namespace northseek::widgets {
 class AllanPlot;
 class CompassDial;
@@ -52,7 +62,8 @@ public:
     bool isRunning() const;
     bool hasResult() const { return lastEstimate_.valid; }
     northseek::HeadingEstimate lastEstimate() const { return lastEstimate_; }
-    QString stateText() const;                             // the sequencer's state name ("dwelling", "done")
+    QString
+    stateText() const; // the sequencer's state name ("dwelling", "done"), or "replay", "done (replay)"
     static QString stateDisplayName(const QString& state); // the same, translated
     QString sessionDir() const { return sessionDir_; }
     QStringList recentSessions() const;
@@ -76,10 +87,12 @@ protected:
     void closeEvent(QCloseEvent* event) override;
 
 private:
-    struct Stream;
     void buildUi();
     void buildMenus();
-    void resetViews();
+    // Clears the views and starts the live-view model on a new run of `plan`.
+    void resetViews(const northseek::experiment::Plan& plan, double latitudeDeg,
+                    const std::optional<northseek::NoiseModel>& noise, bool replay);
+    void bindLiveView(); // LiveView's signals -> the widgets (once, in the constructor)
     void updateActions();
     void updatePrediction();
     void addRecent(const QString& dir);
@@ -92,11 +105,10 @@ private:
     void restoreLayout();
     void saveLayout();
 
-    // Stream consumers: live and replay share these.
-    void onSamples(const QVector<northseek::Sample>& samples);
-    void onEstimate(const northseek::HeadingEstimate& e);
-    void onProgress(int position, int count, double elapsedS, double remainingS);
-    void onState(const QString& state);
+    // Drawing what LiveView derived (main_window_view.cpp).
+    void showEstimate(const northseek::HeadingEstimate& e);
+    void showProgress(int position, int count, double elapsedS, double remainingS);
+    void showState(const QString& state);
     void onFinished(const QString& state, const QString& message);
 
     northseek::widgets::DevicePanel* devices_ = nullptr;
@@ -114,17 +126,13 @@ private:
     QLabel *stateLabel_ = nullptr, *positionLabel_ = nullptr, *timeLabel_ = nullptr, *rateLabel_ = nullptr,
            *droppedLabel_ = nullptr;
     QAction *startAct_ = nullptr, *pauseAct_ = nullptr, *resumeAct_ = nullptr, *abortAct_ = nullptr,
-            *exportAct_ = nullptr, *reanalyzeAct_ = nullptr;
+            *exportAct_ = nullptr;
     QMenu* recentMenu_ = nullptr;
     QMenu* analysisMenu_ = nullptr;
 
     std::unique_ptr<northseek::experiment::Experiment> experiment_;
     std::unique_ptr<northseek::experiment::Replay> replay_;
-    std::unique_ptr<Stream> stream_;
-    northseek::HeadingEstimate lastEstimate_;
-    northseek::experiment::Plan runPlan_;
-    double runLatitude_ = 0.0;
-    QString state_;
+    northseek::live::LiveView* live_ = nullptr; // what the views show, derived from the stream (a child)
+    northseek::HeadingEstimate lastEstimate_;   // what the compass shows: the stream's last, or a re-analysis
     QString sessionDir_;
-    bool finished_ = false;
 };

@@ -1,0 +1,179 @@
+// The window as a view of the live-view model (core/live): LiveView derives everything from the stream, and
+// these slots only draw it into the plots, the compass, the log and the status bar.
+#include "app/gui/main_window.h"
+
+#include "core/live/live_view.h"
+#include "widgets/compass/compass_dial.h"
+#include "widgets/panels/device_panel.h"
+#include "widgets/panels/plan_panel.h"
+#include "widgets/plots/allan_plot.h"
+#include "widgets/plots/heading_convergence_plot.h"
+#include "widgets/plots/rate_angle_plot.h"
+#include "widgets/plots/rate_time_plot.h"
+
+#include <QLabel>
+#include <QStatusBar>
+#include <QTreeWidget>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+using namespace northseek;
+
+namespace {
+QString hms(double s) {
+    if (!std::isfinite(s) || s < 0)
+        return QStringLiteral("–");
+    const long t = std::lround(s);
+    return QStringLiteral("%1:%2:%3")
+        .arg(t / 3600)
+        .arg((t / 60) % 60, 2, 10, QLatin1Char('0'))
+        .arg(t % 60, 2, 10, QLatin1Char('0'));
+}
+} // namespace
+
+void MainWindow::bindLiveView() {
+    using live::LiveView;
+    connect(live_, &LiveView::samplesAdded, this,
+            [this](const QVector<Sample>& batch, const std::vector<double>& filtered) {
+                const auto n = static_cast<std::size_t>(batch.size());
+                rateTime_->appendSamples(batch.constData(), n, filtered.data());
+                rateAngle_->appendRawSamples(batch.constData(), n);
+            });
+    connect(live_, &LiveView::statsChanged, this, [this](const live::StreamStats& s) {
+        rateLabel_->setText(tr("%1 Hz").arg(s.hz, 0, 'f', 1));
+        droppedLabel_->setText(tr("dropped %1").arg(s.dropped));
+        devices_->setStreamStats(s.hz, s.samples, s.dropped, s.gaps);
+    });
+    connect(live_, &LiveView::allanChanged, this,
+            [this](const allan::AllanCurve& c, const allan::NoiseFit& fit) {
+                allan_->setCurve(c.tau, c.dev, c.ciLow, c.ciHigh);
+                if (fit.ok)
+                    allan_->setNoiseModel(fit.model, fit.sigma);
+            });
+    connect(live_, &LiveView::estimateChanged, this, [this](const HeadingEstimate& e, double elapsedS) {
+        showEstimate(e);
+        convergence_->appendEstimate(elapsedS, e);
+    });
+    connect(live_, &LiveView::eventAdded, this, &MainWindow::logEvent);
+    connect(live_, &LiveView::eventsTrimmed, this, [this](int removed) {
+        for (int i = 0; i < removed && log_->topLevelItemCount() > 0; ++i)
+            delete log_->takeTopLevelItem(0);
+    });
+    connect(live_, &LiveView::stateChanged, this, &MainWindow::showState);
+    connect(live_, &LiveView::progressChanged, this, &MainWindow::showProgress);
+    connect(live_, &LiveView::finished, this, &MainWindow::onFinished);
+}
+
+void MainWindow::resetViews(const experiment::Plan& plan, double latitudeDeg,
+                            const std::optional<NoiseModel>& noise, bool replay) {
+    rateTime_->clear();
+    rateAngle_->clear();
+    allan_->clear();
+    convergence_->clear();
+    convergence_->setTrueHeading(std::numeric_limits<double>::quiet_NaN());
+    compass_->clear();
+    devices_->resetStatus();
+    log_->clear();
+    lastEstimate_ = HeadingEstimate{};
+    live_->reset(plan, latitudeDeg, noise, replay);
+    updatePrediction();
+}
+
+void MainWindow::showEstimate(const HeadingEstimate& e) {
+    lastEstimate_ = e;
+    compass_->setEstimate(e);
+    rateAngle_->setEstimate(e);
+}
+
+void MainWindow::showProgress(int position, int count, double elapsedS, double remainingS) {
+    positionLabel_->setText(count > 0 ? tr("position %1/%2").arg(std::min(position + 1, count)).arg(count)
+                                      : tr("position –"));
+    timeLabel_->setText(tr("elapsed %1 · remaining %2").arg(hms(elapsedS), hms(remainingS)));
+}
+
+QString MainWindow::stateDisplayName(const QString& state) {
+    static const char* const names[][2] = {{"idle", QT_TR_NOOP("idle")},
+                                           {"connecting", QT_TR_NOOP("connecting")},
+                                           {"warm-up", QT_TR_NOOP("warm-up")},
+                                           {"moving", QT_TR_NOOP("moving")},
+                                           {"settling", QT_TR_NOOP("settling")},
+                                           {"dwelling", QT_TR_NOOP("dwelling")},
+                                           {"computing", QT_TR_NOOP("computing")},
+                                           {"done", QT_TR_NOOP("done")},
+                                           {"paused", QT_TR_NOOP("paused")},
+                                           {"failed", QT_TR_NOOP("failed")},
+                                           {"aborted", QT_TR_NOOP("aborted")},
+                                           {"replay", QT_TR_NOOP("replaying")},
+                                           {"done (replay)", QT_TR_NOOP("done (replay)")}};
+    for (const auto& n : names)
+        if (state == QLatin1String(n[0]))
+            return tr(n[1]);
+    return state;
+}
+
+void MainWindow::showState(const QString& state) {
+    stateLabel_->setText(tr("State: %1").arg(stateDisplayName(state)));
+    if (state == QLatin1String("idle")) {
+        positionLabel_->setText(tr("position –"));
+        timeLabel_->setText(tr("elapsed – · remaining –"));
+        rateLabel_->setText(tr("– Hz"));
+        droppedLabel_->setText(tr("dropped 0"));
+    }
+    updateActions();
+}
+
+// LiveView has drawn the final result and the state by now; what is left is the window's own: the notes go
+// into session.json, the session into the recent list, and one line into the log and the status bar.
+void MainWindow::onFinished(const QString& state, const QString& message) {
+    if (experiment_) {
+        saveNotesToSession();
+        if (!sessionDir_.isEmpty())
+            addRecent(sessionDir_);
+    }
+    const HeadingEstimate& last = lastEstimate_; // the stream's final result, or a re-analysis of it
+    const QString result =
+        last.valid
+            ? tr("heading %1° ± %2° (1σ)").arg(last.heading_deg, 0, 'f', 2).arg(last.sigma_deg, 0, 'f', 2)
+            : tr("no heading");
+    logInfo(state == QLatin1String("done") ? stream::EventKind::Info : stream::EventKind::Error,
+            tr("Finished: %1 — %2%3")
+                .arg(state, result, message.isEmpty() ? QString() : QStringLiteral(" (%1)").arg(message)));
+    statusBar()->showMessage(tr("Finished: %1").arg(result), 15000);
+    updateActions();
+    emit runFinished(state, message);
+}
+
+void MainWindow::updatePrediction() {
+    plan_->setNoiseModel(devices_->sensorNoise(), devices_->sensorName());
+    std::vector<double> t, s;
+    const double end = plan_->planTotalTimeS();
+    // Only the plan's own span, so the live estimates fill the convergence plot.
+    for (std::size_t i = 0; i < plan_->predictedTimeS().size(); ++i)
+        if (plan_->predictedTimeS()[i] <= end * 1.05) {
+            t.push_back(plan_->predictedTimeS()[i]);
+            s.push_back(plan_->predictedSigmaDeg()[i]);
+        }
+    convergence_->setPredictedSigma(t, s);
+    const auto p = plan_->plan();
+    convergence_->setTargetSigma(p && p->target_sigma_deg > 0 ? p->target_sigma_deg
+                                                              : plan_->predictionTargetDeg());
+}
+
+void MainWindow::logEvent(const stream::Event& e) {
+    auto* item = new QTreeWidgetItem(log_);
+    item->setText(0, std::isfinite(e.t_s) ? hms(e.t_s) : QStringLiteral("–"));
+    item->setText(1, stream::eventKindName(e.kind));
+    item->setText(2, e.position >= 0 ? QString::number(e.position + 1) : QString());
+    item->setText(3, e.message);
+    item->setToolTip(3, e.message);
+    if (e.isProblem())
+        for (int c = 0; c < 4; ++c)
+            item->setForeground(c, QColor(210, 50, 50));
+    log_->scrollToItem(item);
+}
+
+void MainWindow::logInfo(stream::EventKind kind, const QString& message) {
+    live_->addInfo(kind, message); // shares the log's cap and time column; drawn through eventAdded
+}
