@@ -1,12 +1,6 @@
 # Driver tests: against scripted peers on real ptys (always), and against the simulated bench (when the emulators
-# room is in the tree).
-set(_sources tst_drivers.cpp tst_drivers_scripted.cpp)
-set(_libs northseek_io util)
+# room is in the tree). One executable per suite, so `tst_drivers_x someFunction` runs just that function.
+northseek_add_qtest(tst_drivers_scripted SOURCES tst_drivers_scripted.cpp LIBS northseek_io util)
 if(TARGET northseek_emulators)
-    list(APPEND _sources tst_drivers_bench.cpp)
-    list(APPEND _libs northseek_emulators)
-endif()
-northseek_add_qtest(tst_drivers SOURCES ${_sources} LIBS ${_libs})
-if(TARGET northseek_emulators)
-    target_compile_definitions(tst_drivers PRIVATE NORTHSEEK_HAVE_BENCH=1)
+    northseek_add_qtest(tst_drivers_bench SOURCES tst_drivers_bench.cpp LIBS northseek_io northseek_emulators util)
 endif()

@@ -348,9 +348,6 @@ private slots:
     }
 };
 
-int runBenchDriverTests(int argc, char** argv) {
-    TestDriversBench t;
-    return QTest::qExec(&t, argc, argv);
-}
+QTEST_GUILESS_MAIN(TestDriversBench)
 
 #include "tst_drivers_bench.moc"

@@ -474,9 +474,6 @@ private slots:
     }
 };
 
-int runScriptedDriverTests(int argc, char** argv) {
-    TestDriversScripted t;
-    return QTest::qExec(&t, argc, argv);
-}
+QTEST_GUILESS_MAIN(TestDriversScripted)
 
 #include "tst_drivers_scripted.moc"
