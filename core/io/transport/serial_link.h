@@ -33,9 +33,6 @@ public:
 
     const QString& path() const { return path_; }
     bool isOpen() const;
-    // The USB serial number of the port when the OS lists it (used to find the device again if its path
-    // moves).
-    const QString& usbSerial() const { return usbSerial_; }
 
     void open();  // first attempt now; failures retry with back-off (state Connecting / Reconnecting)
     void close(); // Disconnected; no more retries
@@ -49,7 +46,6 @@ public:
     // No bytes for this long while armed = lost link. 0 disarms.
     void setWatchdog(double seconds);
     double secondsSinceData() const;
-    bool hasEverOpened() const { return everOpened_; }
 
 signals:
     void opened(bool reconnect); // the port is open; the driver identifies the device now
