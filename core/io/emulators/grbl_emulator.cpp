@@ -1,27 +1,44 @@
 #include "core/io/emulators/turntable_emulators.h"
 
-#include <QRegularExpression>
+#include "core/io/emulators/grbl_emulator_internal.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace northseek::emulators {
 
-// GRBL 1.1 error codes used here (grbl doc/csv/error_codes_en_US.csv):
-// 1 expected command letter, 2 bad number format, 3 invalid '$' statement, 9 G-code locked out during alarm
-// or jog, 15 jog target exceeds travel (unused: the table is limit-free), 20 unsupported command.
+using namespace grbl_detail;
+
+// Behaviour from the Grbl 1.1h sources (gnea/grbl grbl/protocol.c, system.c, gcode.c, report.c, settings.c)
+// and doc/markdown/interface.md, commands.md, settings.md, jogging.md. Error numbers are Grbl's
+// (doc/csv/error_codes_en_US.csv): 1 expected command letter, 2 bad number format, 3 invalid '$' statement,
+// 4 negative value, 5 setting disabled (homing), 6 step pulse < 3 us, 8 not idle, 9 G-code lock (alarm, jog),
+// 10 soft limits without homing, 11 line overflow, 12 step rate > 30 kHz, 16 invalid jog command,
+// 20 unsupported command, 21 modal group violation, 22 undefined feed rate, 23 value not an integer,
+// 25 word repeated, 27 invalid line number, 28 value word missing, 36 unused words.
 
 GrblEmulator::GrblEmulator(noise::TurntableModel* table, const GrblConfig& config)
     : TurntableEmulator(table), config_(config) {
+    restoreDefaultSettings();
+    storeSetting(22, config_.homingEnabled ? 1 : 0);
+    storeSetting(100, config_.stepsPerDeg);
+    storeSetting(110, config_.maxRateDegPerMin);
+    storeSetting(120, config_.accelDegPerS2);
     table_->setLimits(config_.maxRateDegPerMin / 60.0, config_.accelDegPerS2);
+    // HOMING_INIT_LOCK: with homing enabled Grbl powers up in Alarm.
     if (config_.homingEnabled)
         state_ = State::Alarm;
 }
 
+double GrblEmulator::setting(int n) const {
+    for (const auto& s : settings_)
+        if (s.first == n)
+            return s.second;
+    return 0.0;
+}
+
 QByteArray GrblEmulator::powerUp() {
-    QByteArray out = "\r\nGrbl 1.1h ['$' for help]\r\n";
-    if (state_ == State::Alarm)
-        out += "[MSG:'$H'|'$X' to unlock]\r\n";
-    return out;
+    return banner + (state_ == State::Alarm ? unlockMsg : QByteArray());
 }
 
 QString GrblEmulator::stateName() const {
@@ -33,279 +50,270 @@ QString GrblEmulator::stateName() const {
     case State::Jog:
         return QStringLiteral("Jog");
     case State::Hold:
+        // Hold:0 ready to resume, Hold:1 still decelerating (report.c).
         return table_->mode() == noise::TurntableModel::Mode::Idle ? QStringLiteral("Hold:0")
                                                                    : QStringLiteral("Hold:1");
     case State::Home:
         return QStringLiteral("Home");
     case State::Alarm:
         return QStringLiteral("Alarm");
+    case State::Check:
+        return QStringLiteral("Check");
+    case State::Sleep:
+        return QStringLiteral("Sleep");
     }
     return QStringLiteral("Idle");
 }
 
-QByteArray GrblEmulator::status() const {
-    // FS is GRBL's commanded feed: once the planner is done (Idle, Alarm) it reads 0, even while the table's
-    // mechanics still ring around the target.
-    const bool planning = state_ != State::Idle && state_ != State::Alarm;
-    const double feed = planning ? std::fabs(table_->velocity_dps()) * 60.0 : 0.0;
-    return QStringLiteral("<%1|MPos:%2,0.000,0.000|FS:%3,0>\r\n")
-        .arg(stateName(), QString::number(table_->position_deg(), 'f', 3), QString::number(std::lround(feed)))
-        .toLatin1();
+// report_realtime_status() of 1.1h: MPos (or WPos, $10 bit 0), Bf ($10 bit 1), FS, and WCO / Ov on their
+// refresh counters (WCO on the first report, then every 10 idle or 30 busy reports; Ov on the next one, then
+// every 10 / 20).
+QByteArray GrblEmulator::status() {
+    const int mask = static_cast<int>(setting(10));
+    const bool inches = setting(13) != 0.0;
+    const int decimals = inches ? 4 : 3;
+    auto coord = [&](double mm) { return QByteArray::number(inches ? mm / 25.4 : mm, 'f', decimals); };
+    const QByteArray zero = coord(0.0);
+    QByteArray s = "<" + stateName().toLatin1();
+    s += (mask & 1) ? "|MPos:" : "|WPos:";
+    s += coord(table_->position_deg()) + "," + zero + "," + zero;
+    if (mask & 2)
+        s += "|Bf:" + QByteArray::number(plannerBlocks - static_cast<int>(planner_.size())) + "," +
+             QByteArray::number(rxBufferSize - rx_.size());
+    // FS is the real-time feed: 0 once the planner is done, even while the mechanics still ring.
+    const bool moving = state_ == State::Run || state_ == State::Jog || state_ == State::Home ||
+                        (state_ == State::Hold && table_->mode() != noise::TurntableModel::Mode::Idle);
+    const double feed = moving ? std::fabs(table_->velocity_dps()) * 60.0 / (inches ? 25.4 : 1.0) : 0.0;
+    const double speed = modal_.spindle == 5 ? 0.0 : modal_.speed;
+    s += "|FS:" + QByteArray::number(std::lround(feed)) + "," + QByteArray::number(std::lround(speed));
+    const bool busy =
+        state_ == State::Home || state_ == State::Run || state_ == State::Hold || state_ == State::Jog;
+    if (wcoCounter_ > 0) {
+        --wcoCounter_;
+    } else {
+        wcoCounter_ = busy ? 29 : 9;
+        if (ovrCounter_ == 0)
+            ovrCounter_ = 1;
+        s += "|WCO:" + zero + "," + zero + "," + zero;
+    }
+    if (ovrCounter_ > 0) {
+        --ovrCounter_;
+    } else {
+        ovrCounter_ = busy ? 19 : 9;
+        s += "|Ov:100,100,100";
+        if (modal_.spindle != 5 || modal_.coolant != 9) {
+            s += "|A:";
+            if (modal_.spindle == 3)
+                s += "S";
+            else if (modal_.spindle == 4)
+                s += "C";
+            if (modal_.coolant == 8)
+                s += "F";
+            else if (modal_.coolant == 7)
+                s += "M";
+        }
+    }
+    return s + ">\r\n";
+}
+
+QByteArray GrblEmulator::softReset() {
+    // mc_reset(): a reset while the axes move loses position (ALARM:3); a completed feed hold does not.
+    const bool moving = state_ == State::Run || state_ == State::Jog || state_ == State::Home ||
+                        table_->mode() != noise::TurntableModel::Mode::Idle;
+    table_->emergencyStop();
+    rx_.clear();
+    line_.clear();
+    overflow_ = paren_ = semicolon_ = false;
+    planner_.clear();
+    blockStarted_ = jogCancelling_ = false;
+    wait_ = Wait::None;
+    syncLine_.clear();
+    modal_ = Modal();
+    parserPos_ = table_->position_deg();
+    wcoCounter_ = ovrCounter_ = 0;
+    QByteArray out;
+    if (moving) {
+        out += "ALARM:3\r\n";
+        state_ = State::Alarm;
+    } else if (state_ == State::Sleep) {
+        state_ = State::Alarm;
+    } else if (state_ != State::Alarm) {
+        state_ = State::Idle;
+    }
+    return out + powerUp();
 }
 
 QByteArray GrblEmulator::receive(const QByteArray& bytes) {
     QByteArray out;
     for (char ch : bytes) {
         const auto c = static_cast<unsigned char>(ch);
-        // Real-time commands act at once and are never part of a line (grbl interface.md).
+        // Real-time commands are picked off by the serial interrupt and never enter the RX buffer
+        // (serial.c); extended bytes >= 0x80 that mean nothing are thrown away there too.
         if (c == '?') {
             out += status();
         } else if (c == '!') {
-            if (state_ == State::Run || state_ == State::Jog) {
-                heldState_ = state_;
+            if (state_ == State::Run) {
                 state_ = State::Hold;
+                table_->stop();
+            } else if (state_ == State::Jog) {
+                // A feed hold during a jog cancels it (jogging.md).
+                jogCancelling_ = true;
+                planner_.clear();
+                blockStarted_ = false;
                 table_->stop();
             }
         } else if (c == '~') {
             if (state_ == State::Hold) {
-                state_ = heldState_;
-                table_->moveAbsolute(holdTarget_, holdVelocity_);
+                state_ = State::Run;
+                if (!planner_.empty()) {
+                    table_->moveAbsolute(planner_.front().target, planner_.front().velocity);
+                    blockStarted_ = true;
+                }
             }
         } else if (c == 0x18) {
-            const bool moving = state_ == State::Run || state_ == State::Jog || state_ == State::Home ||
-                                table_->mode() != noise::TurntableModel::Mode::Idle;
-            table_->emergencyStop();
-            pending_.clear();
-            homingOkPending_ = false;
-            if (moving) {
-                state_ = State::Alarm;
-                out += "ALARM:3\r\n";
-            } else if (state_ != State::Alarm) {
-                state_ = config_.homingEnabled && !table_->homed() ? State::Alarm : State::Idle;
-            }
-            out += powerUp();
+            out += softReset();
         } else if (c == 0x85) {
-            if (state_ == State::Jog)
-                table_->stop(); // decelerates; poll() reports Idle once stopped
-        } else if (c == '\n' || c == '\r') {
-            if (!pending_.isEmpty()) {
-                const QByteArray line = pending_;
-                pending_.clear();
-                out += handleLine(line);
-            } else if (c == '\n') {
-                // An empty line is still a line: GRBL answers ok.
-                out += "ok\r\n";
+            if (state_ == State::Jog) {
+                jogCancelling_ = true;
+                planner_.clear();
+                blockStarted_ = false;
+                table_->stop(); // decelerates; the state is Idle once stopped
             }
-        } else if (c >= 0x80) {
-            // other extended real-time commands (overrides): accepted, no effect on a turntable
-        } else {
-            if (pending_.size() < 256)
-                pending_ += ch;
-            else
-                pending_.clear();
+        } else if (c < 0x80) {
+            if (rx_.size() < rxBufferSize)
+                rx_ += ch;
+            // else: the RX buffer is full and the byte is lost, as on the device
         }
     }
-    return out;
-}
-
-QByteArray GrblEmulator::handleLine(const QByteArray& rawLine) {
-    if (log)
-        log(QString::fromLatin1(rawLine));
-    // GRBL strips spaces and upper-cases before parsing; comments in () and after ; are dropped.
-    QByteArray line;
-    bool paren = false;
-    for (char ch : rawLine) {
-        if (ch == '(')
-            paren = true;
-        else if (ch == ')')
-            paren = false;
-        else if (ch == ';' && !paren)
-            break;
-        else if (!paren && ch != ' ' && ch != '\t')
-            line += static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
-    }
-    if (line.isEmpty())
-        return "ok\r\n";
-    if (line.startsWith('$')) {
-        if (line.startsWith("$J=")) {
-            if (state_ == State::Alarm || state_ == State::Home || state_ == State::Run ||
-                state_ == State::Hold)
-                return "error:9\r\n";
-            return handleGcode(line.mid(3), true);
-        }
-        return handleSystem(line);
-    }
-    if (state_ == State::Alarm || state_ == State::Home || state_ == State::Jog)
-        return "error:9\r\n";
-    return handleGcode(line, false);
-}
-
-QByteArray GrblEmulator::handleSystem(const QByteArray& line) {
-    if (line == "$")
-        return "[HLP:$$ $# $G $I $N $x=val $Nx=line $J=line $SLP $C $X $H ~ ! ? ctrl-x]\r\nok\r\n";
-    if (line == "$$") {
-        QByteArray out;
-        out += "$22=" + QByteArray::number(config_.homingEnabled ? 1 : 0) + "\r\n";
-        out += "$100=" + QByteArray::number(config_.stepsPerDeg, 'f', 3) + "\r\n";
-        out += "$110=" + QByteArray::number(config_.maxRateDegPerMin, 'f', 3) + "\r\n";
-        out += "$120=" + QByteArray::number(config_.accelDegPerS2, 'f', 3) + "\r\n";
-        return out + "ok\r\n";
-    }
-    if (line == "$I")
-        return "[VER:1.1h.20190825:]\r\n[OPT:V,15,128]\r\nok\r\n";
-    if (line == "$G")
-        return QStringLiteral("[GC:G%1 G54 G17 G21 %2 G94 M5 M9 T0 F%3 S0]\r\nok\r\n")
-            .arg(motionMode_)
-            .arg(absolute_ ? QStringLiteral("G90") : QStringLiteral("G91"))
-            .arg(feedDegPerMin_)
-            .toLatin1();
-    if (line == "$#")
-        return "[G54:0.000,0.000,0.000]\r\n[G28:0.000,0.000,0.000]\r\n[G30:0.000,0.000,0.000]\r\n[G92:0.000,"
-               "0.000,0.000]"
-               "\r\n[TLO:0.000]\r\n[PRB:0.000,0.000,0.000:0]\r\nok\r\n";
-    if (line == "$X") {
-        if (state_ == State::Alarm)
-            state_ = State::Idle;
-        return "[MSG:Caution: Unlocked]\r\nok\r\n";
-    }
-    if (line == "$H") {
-        if (state_ == State::Run || state_ == State::Jog || state_ == State::Hold || state_ == State::Home)
-            return "error:9\r\n";
-        state_ = State::Home;
-        table_->home();
-        homingOkPending_ = true; // GRBL answers $H only when the homing cycle has finished
-        return {};
-    }
-    static const QRegularExpression setting(QStringLiteral("^\\$(\\d+)=(.*)$"));
-    const auto m = setting.match(QString::fromLatin1(line));
-    if (m.hasMatch()) {
-        bool ok = false;
-        const double v = m.captured(2).toDouble(&ok);
-        if (!ok || !std::isfinite(v))
-            return "error:2\r\n";
-        const int n = m.captured(1).toInt();
-        if (state_ == State::Run || state_ == State::Jog || state_ == State::Home)
-            return "error:8\r\n"; // '$' command only valid when Idle
-        switch (n) {
-        case 22:
-            config_.homingEnabled = v != 0.0;
-            return "ok\r\n";
-        case 100:
-            if (v <= 0.0)
-                return "error:4\r\n";
-            config_.stepsPerDeg = v;
-            return "ok\r\n";
-        case 110:
-            if (v <= 0.0)
-                return "error:4\r\n";
-            config_.maxRateDegPerMin = v;
-            table_->setLimits(v / 60.0, 0.0);
-            return "ok\r\n";
-        case 120:
-            if (v <= 0.0)
-                return "error:4\r\n";
-            config_.accelDegPerS2 = v;
-            table_->setLimits(0.0, v);
-            return "ok\r\n";
-        default:
-            return "ok\r\n"; // other settings are stored by the real firmware and mean nothing to a turntable
-        }
-    }
-    return "error:3\r\n";
-}
-
-QByteArray GrblEmulator::handleGcode(const QByteArray& line, bool jog) {
-    // Words are a letter followed by a number: G90G0X90 or G91 G0 X10 (spaces already removed).
-    bool absolute = absolute_;
-    int motion = motionMode_;
-    bool haveX = false, haveMotion = false;
-    double x = 0.0, feed = feedDegPerMin_;
-    int i = 0;
-    while (i < line.size()) {
-        const char letter = line[i++];
-        if (letter < 'A' || letter > 'Z')
-            return "error:1\r\n";
-        const int start = i;
-        while (i < line.size() && (std::isdigit(static_cast<unsigned char>(line[i])) || line[i] == '.' ||
-                                   line[i] == '-' || line[i] == '+'))
-            ++i;
-        bool ok = false;
-        const double v = line.mid(start, i - start).toDouble(&ok);
-        if (!ok || !std::isfinite(v))
-            return "error:2\r\n";
-        switch (letter) {
-        case 'G':
-            if (v == 90.0)
-                absolute = true;
-            else if (v == 91.0)
-                absolute = false;
-            else if (v == 0.0 || v == 1.0) {
-                motion = static_cast<int>(v);
-                haveMotion = true;
-            } else if (v == 21.0 || v == 94.0 || v == 17.0 || v == 54.0)
-                ; // mm, units/min, XY plane, work coordinates: the defaults
-            else
-                return "error:20\r\n";
-            break;
-        case 'X':
-            x = v;
-            haveX = true;
-            break;
-        case 'Y':
-        case 'Z':
-            break; // axes that do not exist on a turntable are accepted and do nothing
-        case 'F':
-            if (v <= 0.0)
-                return "error:22\r\n";
-            feed = v;
-            break;
-        case 'M':
-            if (v != 0.0 && v != 2.0 && v != 30.0 && v != 5.0)
-                return "error:20\r\n";
-            break;
-        default:
-            return "error:20\r\n";
-        }
-    }
-    if (jog) {
-        // $J= needs X and F (grbl: "error:16 jog command has no '=' or contains prohibited g-code" for bad
-        // forms)
-        if (!haveX || feed <= 0.0 || haveMotion)
-            return "error:16\r\n";
-    } else {
-        absolute_ = absolute;
-        motionMode_ = motion;
-        feedDegPerMin_ = feed;
-    }
-    if (!haveX)
-        return "ok\r\n";
-    if (!jog && motion == 1 && feed <= 0.0)
-        return "error:22\r\n"; // feed rate has not yet been set
-    if (rejectThisMove())
-        return "error:9\r\n";
-    const double target = absolute ? x : table_->position_deg() + x;
-    const double velocity = (jog || motion == 1) ? feed / 60.0 : config_.maxRateDegPerMin / 60.0;
-    if (!table_->moveAbsolute(target, velocity))
-        return "error:15\r\n";
-    holdTarget_ = target;
-    holdVelocity_ = velocity;
-    state_ = jog ? State::Jog : State::Run;
-    return "ok\r\n";
+    return out + service();
 }
 
 QByteArray GrblEmulator::poll() {
-    QByteArray out;
-    const bool moving = table_->mode() != noise::TurntableModel::Mode::Idle;
-    if (state_ == State::Home && !moving) {
-        state_ = State::Idle;
-        if (homingOkPending_) {
-            homingOkPending_ = false;
-            out += "ok\r\n";
+    return service();
+}
+
+void GrblEmulator::advancePlanner() {
+    if (state_ == State::Hold)
+        return;
+    const bool tableIdle = table_->mode() == noise::TurntableModel::Mode::Idle;
+    if (blockStarted_ && tableIdle && !planner_.empty()) {
+        planner_.erase(planner_.begin());
+        blockStarted_ = false;
+    }
+    if (!blockStarted_ && !planner_.empty()) {
+        const Block& b = planner_.front();
+        if (table_->moveAbsolute(b.target, b.velocity)) {
+            blockStarted_ = true;
+            state_ = b.jog ? State::Jog : State::Run;
+        } else {
+            planner_.erase(planner_.begin());
         }
-    } else if ((state_ == State::Run || state_ == State::Jog) && !table_->busy()) {
+    }
+    if (planner_.empty() && (state_ == State::Run || state_ == State::Jog) && !table_->busy()) {
+        if (state_ == State::Jog)
+            parserPos_ = table_->position_deg(); // gc_sync_position() after a jog (cancelled or not)
+        jogCancelling_ = false;
         state_ = State::Idle;
     }
+}
+
+QByteArray GrblEmulator::service() {
+    QByteArray out;
+    for (int guard = 0; guard < 4 * rxBufferSize; ++guard) {
+        advancePlanner();
+        if (wait_ == Wait::PlannerSpace) {
+            if (static_cast<int>(planner_.size()) >= plannerBlocks)
+                break;
+            planner_.push_back(waiting_);
+            wait_ = Wait::None;
+            out += okLine;
+            advancePlanner();
+        }
+        if (wait_ == Wait::Sync) {
+            // protocol_buffer_synchronize(): every queued block done (and no hold pending).
+            if (!planner_.empty() || state_ == State::Hold || state_ == State::Run || state_ == State::Jog)
+                break;
+            wait_ = Wait::None;
+            const QByteArray l = syncLine_;
+            syncLine_.clear();
+            out += executeGcode(l, false);
+            if (wait_ != Wait::None)
+                continue;
+        }
+        if (wait_ == Wait::Dwell) {
+            if (table_->time_s() + 1e-9 < dwellUntil_)
+                break;
+            wait_ = Wait::None;
+            out += okLine;
+        }
+        if (wait_ == Wait::Homing) {
+            if (table_->mode() != noise::TurntableModel::Mode::Idle)
+                break;
+            wait_ = Wait::None;
+            state_ = State::Idle;
+            parserPos_ = table_->position_deg();
+            out += okLine;
+        }
+        if (rx_.isEmpty() || state_ == State::Sleep)
+            break;
+        // protocol_main_loop(): assemble one line from the RX buffer.
+        bool complete = false;
+        while (!rx_.isEmpty() && !complete) {
+            const char c = rx_[0];
+            rx_.remove(0, 1);
+            if (c == '\n' || c == '\r') {
+                complete = true;
+            } else if (paren_ || semicolon_ || overflow_) {
+                if (c == ')' && paren_)
+                    paren_ = false;
+            } else if (static_cast<unsigned char>(c) <= ' ' || c == '/') {
+                // whitespace and control characters are thrown away; block delete is not supported
+            } else if (c == '(') {
+                paren_ = true;
+            } else if (c == ';') {
+                semicolon_ = true;
+            } else if (line_.size() >= lineBufferSize - 1) {
+                overflow_ = true;
+            } else {
+                line_ += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+            }
+        }
+        if (!complete)
+            break;
+        const QByteArray l = line_;
+        const bool overflow = overflow_;
+        line_.clear();
+        overflow_ = paren_ = semicolon_ = false;
+        if (log)
+            log(QString::fromLatin1(l));
+        if (overflow)
+            out += err(11);
+        else
+            out += executeLine(l);
+    }
     return out;
+}
+
+QByteArray GrblEmulator::executeLine(const QByteArray& line) {
+    if (line.isEmpty())
+        return okLine; // an empty or comment-only line, for syncing
+    if (line[0] == '$')
+        return executeSystem(line);
+    if (state_ == State::Alarm || state_ == State::Jog)
+        return err(9);
+    return executeGcode(line, false);
+}
+
+QByteArray GrblEmulator::queueBlock(const Block& b) {
+    if (static_cast<int>(planner_.size()) >= plannerBlocks) {
+        // The planner is full: the line waits for a block to finish and Grbl stops reading serial input.
+        waiting_ = b;
+        wait_ = Wait::PlannerSpace;
+        return {};
+    }
+    planner_.push_back(b);
+    advancePlanner();
+    return okLine;
 }
 
 } // namespace northseek::emulators

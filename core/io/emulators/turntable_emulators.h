@@ -9,6 +9,8 @@
 #include <QStringList>
 
 #include <functional>
+#include <utility>
+#include <vector>
 
 namespace northseek::emulators {
 
@@ -87,8 +89,11 @@ struct GrblConfig {
     bool homingEnabled = false;       // $22: with homing on, GRBL boots into Alarm until $H or $X
 };
 
-// GRBL 1.1h with the turntable on axis X (degrees): every line answered `ok` / `error:N`, real-time `?` `!`
-// `~` 0x18 0x85, jogging, homing.
+// GRBL 1.1h with the turntable on axis X (degrees = GRBL's mm), as the firmware behaves (grbl protocol.c,
+// system.c, gcode.c, report.c): a 128-byte serial RX buffer that drops what overflows it, lines of at most 79
+// characters (error:11 beyond), a 15-block planner (`ok` when a block enters it; a full planner stops reading
+// the RX buffer), G4 / M3 / M5 waiting for the planner to empty, `$C` check mode, `$$` with the full settings
+// set, real-time `?` `!` `~` 0x18 0x85, jogging, homing.
 class GrblEmulator final : public TurntableEmulator {
 public:
     GrblEmulator(noise::TurntableModel* table, const GrblConfig& config = {});
@@ -96,22 +101,54 @@ public:
     QByteArray poll() override;
     QByteArray powerUp() override;
 
+    static constexpr int rxBufferSize = 128; // [OPT:V,15,128]
+    static constexpr int plannerBlocks = 15;
+    static constexpr int lineBufferSize = 80; // LINE_BUFFER_SIZE: 79 characters and the terminator
+
 private:
-    enum class State { Idle, Run, Jog, Hold, Home, Alarm };
-    QByteArray handleLine(const QByteArray& line);
-    QByteArray handleSystem(const QByteArray& line);
-    QByteArray handleGcode(const QByteArray& line, bool jog);
-    QByteArray status() const;
+    enum class State { Idle, Run, Jog, Hold, Home, Alarm, Check, Sleep };
+    enum class Wait { None, PlannerSpace, Sync, Dwell, Homing };
+    struct Block {
+        double target = 0.0, velocity = 0.0;
+        bool jog = false;
+    };
+    struct Modal {
+        bool absolute = true, inches = false;
+        int motion = 0, spindle = 5, coolant = 9;
+        double feed = 0.0, speed = 0.0;
+    };
+    QByteArray service();
+    void advancePlanner();
+    QByteArray executeLine(const QByteArray& line);
+    QByteArray executeSystem(const QByteArray& line);
+    QByteArray executeGcode(const QByteArray& line, bool jog);
+    QByteArray queueBlock(const Block& b);
+    QByteArray softReset();
+    QByteArray settingsReport() const;
+    QByteArray storeSetting(int n, double v);
+    QByteArray status();
     QString stateName() const;
+    bool planning() const { return !planner_.empty(); }
+    double setting(int n) const;
+    void restoreDefaultSettings();
 
     GrblConfig config_;
     State state_ = State::Idle;
-    bool absolute_ = true; // G90 / G91 modal
-    int motionMode_ = 0;   // G0 / G1 modal
-    double feedDegPerMin_ = 0.0;
-    double holdTarget_ = 0.0, holdVelocity_ = 0.0;
-    State heldState_ = State::Idle;
-    bool homingOkPending_ = false;
+    Modal modal_;
+    double parserPos_ = 0.0; // where the parser thinks X is: the end of the last queued block
+    QByteArray rx_;          // the serial RX ring buffer
+    QByteArray line_;        // the line being assembled
+    bool overflow_ = false, paren_ = false, semicolon_ = false;
+    std::vector<Block> planner_; // front: the block being executed
+    bool blockStarted_ = false;
+    bool jogCancelling_ = false;
+    Wait wait_ = Wait::None;
+    Block waiting_;
+    double dwellUntil_ = 0.0;
+    QByteArray syncLine_;   // a line waiting for the planner to empty (G4, M3, M5, ...), run again then
+    QByteArray startup_[2]; // $N0, $N1
+    std::vector<std::pair<int, double>> settings_;
+    int wcoCounter_ = 0, ovrCounter_ = 0;
 };
 
 } // namespace northseek::emulators

@@ -171,6 +171,7 @@ class TestEmulators : public QObject {
 private slots:
     void zaberVectorsOverPty();
     void grblOverPty();
+    void grblStreamingAndGcode();
     void vectorNavOverPty();
     void gyrLinesAndRate();
     void framesIgnoreTheLocale();
@@ -257,6 +258,10 @@ void TestEmulators::grblOverPty() {
     PtyClient c(bench.turntablePath());
     QCOMPARE(c.line(), QByteArray("\r\n"));
     QCOMPARE(c.line(), QByteArray("Grbl 1.1h ['$' for help]\r\n"));
+    c.send("?"); // the first report carries WCO, the second Ov (report.c refresh counters)
+    QCOMPARE(c.line(), QByteArray("<Idle|MPos:0.000,0.000,0.000|FS:0,0|WCO:0.000,0.000,0.000>\r\n"));
+    c.send("?");
+    QCOMPARE(c.line(), QByteArray("<Idle|MPos:0.000,0.000,0.000|FS:0,0|Ov:100,100,100>\r\n"));
     c.send("?");
     QCOMPARE(c.line(), QByteArray("<Idle|MPos:0.000,0.000,0.000|FS:0,0>\r\n"));
     c.send("G90 G0 X90\n");
@@ -269,17 +274,20 @@ void TestEmulators::grblOverPty() {
         c.send("?");
         status = c.line();
     }
-    QCOMPARE(status, QByteArray("<Idle|MPos:90.000,0.000,0.000|FS:0,0>\r\n")); // the PROTOCOLS.md vector
+    QVERIFY2(status.startsWith("<Idle|MPos:90.000,0.000,0.000|FS:0,0"), status.constData()); // PROTOCOLS.md
     c.send("G91 G0 X-10\n");
     QCOMPARE(c.line(), QByteArray("ok\r\n"));
     c.send("G5\n");
     QCOMPARE(c.line(), QByteArray("error:20\r\n"));
-    c.send("$Q\n");
+    c.send("$Q\n"); // while the table moves: '$' commands other than $$ $G $C $X $J want Idle
+    QCOMPARE(c.line(), QByteArray("error:8\r\n"));
+    c.send("$GX\n");
     QCOMPARE(c.line(), QByteArray("error:3\r\n"));
     c.send("G0 Xabc\n");
     QCOMPARE(c.line(), QByteArray("error:2\r\n"));
     c.send("\n");
     QCOMPARE(c.line(), QByteArray("ok\r\n"));
+    QTest::qWait(300); // $I wants Idle
     c.send("$I\n");
     QCOMPARE(c.line(), QByteArray("[VER:1.1h.20190825:]\r\n"));
     QCOMPARE(c.line(), QByteArray("[OPT:V,15,128]\r\n"));
@@ -302,11 +310,15 @@ void TestEmulators::grblOverPty() {
         status = c.line();
     }
     QVERIFY(status.startsWith("<Idle"));
-    // Homing answers ok when done, at MPos 0.
+    // Homing: disabled by default ($22=0) -> error:5; enabled, it answers ok when done, at MPos 0.
+    c.send("$H\n");
+    QCOMPARE(c.line(), QByteArray("error:5\r\n"));
+    c.send("$22=1\n");
+    QCOMPARE(c.line(), QByteArray("ok\r\n"));
     c.send("$H\n");
     QCOMPARE(c.line(8000), QByteArray("ok\r\n"));
     c.send("?");
-    QCOMPARE(c.line(), QByteArray("<Idle|MPos:0.000,0.000,0.000|FS:0,0>\r\n"));
+    QVERIFY(c.line().startsWith("<Idle|MPos:0.000,0.000,0.000|FS:0,0"));
     // Feed hold and resume, soft reset while moving: ALARM:3, then G-code is locked until $X.
     c.send("G90 G1 X45 F60\n"); // 1 deg/s: still moving when reset below
     QCOMPARE(c.line(), QByteArray("ok\r\n"));
@@ -329,6 +341,192 @@ void TestEmulators::grblOverPty() {
     c.send("$X\n");
     QCOMPARE(c.line(), QByteArray("[MSG:Caution: Unlocked]\r\n"));
     QCOMPARE(c.line(), QByteArray("ok\r\n"));
+    c.send("$X\n"); // outside an alarm: no effect, no message
+    QCOMPARE(c.line(), QByteArray("ok\r\n"));
+    bench.stop();
+}
+
+namespace {
+QByteArray grblStatusUntilIdle(PtyClient& c, int tries = 400) {
+    QByteArray status;
+    for (int i = 0; i < tries && !status.startsWith("<Idle"); ++i) {
+        QTest::qWait(20);
+        c.send("?");
+        status = c.line();
+    }
+    return status;
+}
+QByteArray lineOf(int chars) {
+    // G1 X0 followed by a comment-free number padded with zeros: `chars` characters that Grbl keeps.
+    QByteArray l = "G90G0X";
+    l += QByteArray(chars - l.size() - 1, '0') + "1";
+    return l;
+}
+} // namespace
+
+// Grbl 1.1 as senders meet it: the planner queue, the RX buffer of character-counting streaming, the line
+// limit, the G-code a sender sends, check mode, soft reset and settings (grbl protocol.c, system.c, gcode.c).
+void TestEmulators::grblStreamingAndGcode() {
+    auto o = baseOptions();
+    o.turntableProtocol = QStringLiteral("grbl");
+    o.accel = 20.0;
+    SimulatedBench bench(o);
+    QString err;
+    QVERIFY2(bench.start(&err), qPrintable(err));
+    PtyClient c(bench.turntablePath());
+    QCOMPARE(c.line(), QByteArray("\r\n"));
+    QCOMPARE(c.line(), QByteArray("Grbl 1.1h ['$' for help]\r\n"));
+    // Three queued relative moves: each acknowledged as it enters the planner, all three carried out.
+    c.send("G91 G1 X10 F1200\nG91 G1 X10 F1200\nG91 G1 X10 F1200\n");
+    for (int i = 0; i < 3; ++i)
+        QCOMPARE(c.line(), QByteArray("ok\r\n"));
+    QVERIFY2(grblStatusUntilIdle(c).startsWith("<Idle|MPos:30.000,"), c.buffer().constData());
+    // Character counting (interface.md): 40 moves of 1 deg streamed with at most 128 unacknowledged bytes;
+    // the 15-block planner fills and Grbl holds the oks back, never losing a byte.
+    QList<QByteArray> lines;
+    for (int i = 0; i < 40; ++i)
+        lines << QByteArray("G1 X1 F6000 (step ") + QByteArray::number(i) + ")\n";
+    QList<int> inFlight;
+    int sent = 0, acked = 0, maxUnacked = 0;
+    QElapsedTimer t;
+    t.start();
+    while (acked < lines.size() && t.elapsed() < 30000) {
+        int bytes = 0;
+        for (int n : inFlight)
+            bytes += n;
+        while (sent < lines.size() && bytes + lines[sent].size() <= 128) {
+            c.send(lines[sent]);
+            inFlight << int(lines[sent].size());
+            bytes += int(lines[sent].size());
+            ++sent;
+        }
+        maxUnacked = std::max(maxUnacked, int(inFlight.size()));
+        const QByteArray l = c.line(200);
+        if (l.isEmpty())
+            continue;
+        QCOMPARE(l, QByteArray("ok\r\n"));
+        inFlight.removeFirst();
+        ++acked;
+    }
+    QCOMPARE(acked, 40);
+    QVERIFY(maxUnacked >= 5); // the sender really had several lines in the buffer at once
+    QVERIFY2(grblStatusUntilIdle(c).startsWith("<Idle|MPos:70.000,"), c.buffer().constData());
+    // A full planner: 20 moves sent at once (100 bytes) get 15 oks at once (the first block may already be
+    // done), the rest as blocks finish.
+    c.send("G1 F30\n"); // 0.5 deg/s: 2 s a block
+    QCOMPARE(c.line(), QByteArray("ok\r\n"));
+    c.send(QByteArray("G1X1\n").repeated(20));
+    c.pump(80);
+    const int early = int(c.buffer().count("ok\r\n"));
+    QVERIFY2(early >= 15 && early < 20, qPrintable(QString::number(early)));
+    for (int i = 0; i < 20; ++i)
+        QCOMPARE(c.line(5000), QByteArray("ok\r\n"));
+    QVERIFY(grblStatusUntilIdle(c).startsWith("<Idle|MPos:90.000,"));
+    // Line limit: 79 characters are a line, 80 overflow (error:11); spaces and comments do not count.
+    c.send("G90\n");
+    QCOMPARE(c.line(), QByteArray("ok\r\n"));
+    c.send(lineOf(79) + "\n");
+    QCOMPARE(c.line(), QByteArray("ok\r\n"));
+    c.send(lineOf(80) + "\n");
+    QCOMPARE(c.line(), QByteArray("error:11\r\n"));
+    c.send("G0 X1" + QByteArray(60, ' ') + "(" + QByteArray(50, 'c') + ")\n"); // 118 bytes, 5 kept
+    QCOMPARE(c.line(), QByteArray("ok\r\n"));
+    QVERIFY(grblStatusUntilIdle(c).startsWith("<Idle|MPos:1.000,"));
+    // G-code a sender sends: dwell, line numbers, spindle words, units, comments; errors by number.
+    const QList<QPair<QByteArray, QByteArray>> cases = {
+        {"G4 P0.5", "ok"},
+        {"N10 G90 G0 X30", "ok"},
+        {"M3 S1000", "ok"},
+        {"M5", "ok"},
+        {"G21", "ok"},
+        {"G20 G91 G0 X1", "ok"},
+        {"G21 G90", "ok"},
+        {"g0 x30 ; lower case", "ok"},
+        {"G4", "error:28"},
+        {"G0 G1 X1", "error:21"},
+        {"G0 X1 X2", "error:25"},
+        {"G1 X1 F-5", "error:4"},
+        {"G5", "error:20"},
+        {"Q1", "error:20"},
+        {"G4.5 P1", "error:23"},
+        {"X", "error:2"},
+        {"1X", "error:1"},
+        {"G0 P1 X1", "error:36"},
+        {"$J=G91 X1 F10", "error:8"}, // '$' commands that want Idle while the table moves
+    };
+    for (const auto& tc : cases) {
+        c.send(tc.first + "\n");
+        QCOMPARE(c.line(8000), tc.second + "\r\n");
+    }
+    // G20 X1 moved 25.4 mm: 30 + 25.4 = 55.4, then back to 30 (G90 G0 X30 after G21).
+    QVERIFY(grblStatusUntilIdle(c).startsWith("<Idle|MPos:30.000,"));
+    const QList<QPair<QByteArray, QByteArray>> idleCases = {
+        {"$J=G91 X1", "error:22"},
+        {"$J=G91 M3 X1 F10", "error:16"},
+        {"$J=G91 F10", "error:26"},
+        {"$100=-1", "error:4"},
+        {"$999=1", "error:3"},
+        {"$Q", "error:2"},
+        {"$0=2", "error:6"},
+        {"$100=2000", "error:12"},
+        {"$X", "ok"},
+    };
+    for (const auto& tc : idleCases) {
+        c.send(tc.first + "\n");
+        QCOMPARE(c.line(), tc.second + "\r\n");
+    }
+    c.send("$G\n");
+    QCOMPARE(c.line(), QByteArray("[GC:G0 G54 G17 G21 G90 G94 M5 M9 T0 F30 S1000]\r\n"));
+    QCOMPARE(c.line(), QByteArray("ok\r\n"));
+    // $$: Grbl 1.1's 34 settings, in order.
+    c.send("$$\n");
+    QStringList numbers;
+    for (QByteArray l = c.line(); l != "ok\r\n" && !l.isEmpty(); l = c.line())
+        numbers << QString::fromLatin1(l.mid(1, l.indexOf('=') - 1));
+    QCOMPARE(numbers.join(QLatin1Char(' ')),
+             QStringLiteral("0 1 2 3 4 5 6 10 11 12 13 20 21 22 23 24 25 26 27 30 31 32 100 101 102 110 111 "
+                            "112 120 121 122 130 131 132"));
+    // Check mode: G-code parsed, nothing moves; leaving it resets Grbl.
+    c.send("$C\n");
+    QCOMPARE(c.line(), QByteArray("[MSG:Enabled]\r\n"));
+    QCOMPARE(c.line(), QByteArray("ok\r\n"));
+    c.send("G0 X300\nG5\n");
+    QCOMPARE(c.line(), QByteArray("ok\r\n"));
+    QCOMPARE(c.line(), QByteArray("error:20\r\n"));
+    c.send("?");
+    QVERIFY(c.line().startsWith("<Check|MPos:30.000,"));
+    c.send("$H\n");
+    QCOMPARE(c.line(), QByteArray("error:8\r\n"));
+    c.send("$C\n");
+    QCOMPARE(c.line(), QByteArray("[MSG:Disabled]\r\n"));
+    QCOMPARE(c.line(), QByteArray("ok\r\n"));
+    QCOMPARE(c.line(), QByteArray("\r\n"));
+    QCOMPARE(c.line(), QByteArray("Grbl 1.1h ['$' for help]\r\n"));
+    // Soft reset restores the modal state (G91 and the feed are gone).
+    c.send("G91 G1 F300\n");
+    QCOMPARE(c.line(), QByteArray("ok\r\n"));
+    c.send(QByteArray(1, char(0x18)));
+    QCOMPARE(c.line(), QByteArray("\r\n"));
+    QCOMPARE(c.line(), QByteArray("Grbl 1.1h ['$' for help]\r\n"));
+    c.send("$G\n");
+    QCOMPARE(c.line(), QByteArray("[GC:G0 G54 G17 G21 G90 G94 M5 M9 T0 F0 S0]\r\n"));
+    QCOMPARE(c.line(), QByteArray("ok\r\n"));
+    // $10=3 adds the buffer state: 15 free blocks, 128 free bytes.
+    c.send("$10=3\n");
+    QCOMPARE(c.line(), QByteArray("ok\r\n"));
+    c.send("?");
+    QVERIFY2(c.line().contains("|Bf:15,128|"), c.buffer().constData());
+    // Jog queue and feed hold during a jog (cancels it).
+    c.send("$J=G91 X100 F600\n");
+    QCOMPARE(c.line(), QByteArray("ok\r\n"));
+    c.send("G0 X1\n"); // G-code is locked during a jog
+    QCOMPARE(c.line(), QByteArray("error:9\r\n"));
+    QTest::qWait(100);
+    c.send("!");
+    const QByteArray after = grblStatusUntilIdle(c);
+    QVERIFY(after.startsWith("<Idle"));
+    const double x = after.mid(after.indexOf("MPos:") + 5).split(',').first().toDouble();
+    QVERIFY2(x > 30.0 && x < 120.0, after.constData());
     bench.stop();
 }
 
