@@ -141,28 +141,10 @@ private slots:
     // A short four-position plan on the simulated bench at 200x: the window runs it end to end, records a
     // session and shows a heading that agrees with the simulated truth.
     void mainWindowRunsSimulatedPlan() {
-        const QString planFile = work_.filePath(QStringLiteral("short.json"));
-        QFile f(planFile);
-        QVERIFY(f.open(QIODevice::WriteOnly));
-        f.write(R"({"name": "Short four-position", "scheme": "positions", "positions_deg": [0, 90, 180, 270],
-                    "dwell_s": 40, "settle_s": 2, "sweeps": 1, "order": "forward"})");
-        f.close();
         MainWindow w;
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
-        w.planPanel()->setOutputDir(work_.filePath(QStringLiteral("sessions")));
-        w.planPanel()->setLatitudeDeg(29.5);
-        w.setSimulated(true);
-        w.setAccel(200.0);
-        QString err;
-        QVERIFY2(w.loadPlan(planFile, &err), qPrintable(err));
-        w.notes()->setPlainText(QStringLiteral("operator note: test run"));
-        QSignalSpy finished(&w, &MainWindow::runFinished);
-        QVERIFY2(w.startRun(&err), qPrintable(err));
-        QVERIFY(w.isRunning());
-        QVERIFY(!w.startRun(&err)); // one run at a time
-        QTRY_VERIFY_WITH_TIMEOUT(finished.count() == 1, 120000);
-        QCOMPARE(finished.first().at(0).toString(), QStringLiteral("done"));
+        runShortPlan(w);
+        if (QTest::currentTestFailed())
+            return;
         QVERIFY(!w.isRunning());
         QVERIFY(w.hasResult());
         QVERIFY(w.compass()->hasHeading());
@@ -180,28 +162,31 @@ private slots:
         QCOMPARE(w.rateAnglePlot()->positionCount(), std::size_t(4));
         QVERIFY(w.stateText().startsWith(QStringLiteral("done")));
         // The session is on disk, with the operator's notes.
-        sessionDir_ = w.sessionDir();
-        QVERIFY(QFileInfo::exists(QDir(sessionDir_).filePath(QStringLiteral("samples.csv"))));
-        QFile sj(QDir(sessionDir_).filePath(QStringLiteral("session.json")));
+        const QString sessionDir = w.sessionDir();
+        QVERIFY(QFileInfo::exists(QDir(sessionDir).filePath(QStringLiteral("samples.csv"))));
+        QFile sj(QDir(sessionDir).filePath(QStringLiteral("session.json")));
         QVERIFY(sj.open(QIODevice::ReadOnly));
         QCOMPARE(QJsonDocument::fromJson(sj.readAll()).object().value(QLatin1String("notes")).toString(),
                  QStringLiteral("operator note: test run"));
-        QVERIFY(w.recentSessions().contains(sessionDir_));
-        liveHeading_ = e.heading_deg;
+        QVERIFY(w.recentSessions().contains(sessionDir));
         w.saveSettings(); // (closing would ask; tests don't click)
     }
 
     // Replaying that session shows the same heading through the same views.
     void replayShowsTheSameHeading() {
-        QVERIFY2(!sessionDir_.isEmpty(), "needs the session recorded by mainWindowRunsSimulatedPlan");
+        const RecordedSession& recorded = recordedSession();
+        if (QTest::currentTestFailed())
+            return;
         MainWindow w;
         QSignalSpy finished(&w, &MainWindow::runFinished);
         QString err;
-        QVERIFY2(w.openSession(sessionDir_, &err), qPrintable(err));
+        QVERIFY2(w.openSession(recorded.dir, &err), qPrintable(err));
         QTRY_VERIFY_WITH_TIMEOUT(finished.count() == 1, 60000);
         QVERIFY(w.hasResult());
-        QVERIFY2(std::fabs(w.lastEstimate().heading_deg - liveHeading_) < 1e-6,
-                 qPrintable(QStringLiteral("%1 vs %2").arg(w.lastEstimate().heading_deg).arg(liveHeading_)));
+        QVERIFY2(
+            std::fabs(w.lastEstimate().heading_deg - recorded.liveHeading_deg) < 1e-6,
+            qPrintable(
+                QStringLiteral("%1 vs %2").arg(w.lastEstimate().heading_deg).arg(recorded.liveHeading_deg)));
         QVERIFY(w.rateTimePlot()->sampleCount() > 4 * 40 * 50);
         QCOMPARE(w.notes()->toPlainText(), QStringLiteral("operator note: test run"));
         QString bad;
@@ -257,9 +242,53 @@ private slots:
     }
 
 private:
+    struct RecordedSession {
+        QString dir;
+        double liveHeading_deg = 0.0; // what the window showed when the run ended
+    };
+
+    // Runs the short four-position plan in `w`, shown, to its end ("done"); on success keeps the session it
+    // recorded for the tests that read one back. Failures are reported in the calling test.
+    void runShortPlan(MainWindow& w) {
+        const QString planFile = work_.filePath(QStringLiteral("short.json"));
+        QFile f(planFile);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(R"({"name": "Short four-position", "scheme": "positions", "positions_deg": [0, 90, 180, 270],
+                    "dwell_s": 40, "settle_s": 2, "sweeps": 1, "order": "forward"})");
+        f.close();
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        w.planPanel()->setOutputDir(work_.filePath(QStringLiteral("sessions")));
+        w.planPanel()->setLatitudeDeg(29.5);
+        w.setSimulated(true);
+        w.setAccel(200.0);
+        QString err;
+        QVERIFY2(w.loadPlan(planFile, &err), qPrintable(err));
+        w.notes()->setPlainText(QStringLiteral("operator note: test run"));
+        QSignalSpy finished(&w, &MainWindow::runFinished);
+        QVERIFY2(w.startRun(&err), qPrintable(err));
+        QVERIFY(w.isRunning());
+        QVERIFY(!w.startRun(&err)); // one run at a time
+        QTRY_VERIFY_WITH_TIMEOUT(finished.count() == 1, 120000);
+        const QString why = finished.first().at(1).toString() + QStringLiteral(" / ") + w.stateText();
+        QVERIFY2(finished.first().at(0).toString() == QStringLiteral("done"), qPrintable(why));
+        QVERIFY2(w.hasResult(), qPrintable(why));
+        QVERIFY(!w.sessionDir().isEmpty());
+        recorded_ = RecordedSession{w.sessionDir(), w.lastEstimate().heading_deg};
+    }
+
+    // The session recorded by runShortPlan: the one mainWindowRunsSimulatedPlan left, or, when that test did
+    // not run in this process (a single test function run alone), one recorded now.
+    const RecordedSession& recordedSession() {
+        if (recorded_.dir.isEmpty()) {
+            MainWindow w;
+            runShortPlan(w);
+        }
+        return recorded_;
+    }
+
     QTemporaryDir work_;
-    QString sessionDir_;
-    double liveHeading_ = 0.0;
+    RecordedSession recorded_;
 };
 
 QTEST_MAIN(TestApp)
