@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <utility>
 
 namespace northseek::analysis {
@@ -23,19 +24,6 @@ constexpr std::array<std::pair<Method, std::string_view>, 7> kMethodNames{
      {Method::All, "all"}}};
 
 constexpr const char* kNoDwells = "no dwell data (no samples with phase dwell or a constant table angle)";
-
-// White-noise ARW from the dwells themselves (median of sem^2 * duration = N^2): the Kalman filter's R when
-// no noise model is given.
-double arwFromDwells(const std::vector<PositionMean>& means) {
-    std::vector<double> v;
-    for (const auto& m : means)
-        if (m.sem_dps > 0.0 && m.duration_s > 0.0)
-            v.push_back(m.sem_dps * m.sem_dps * m.duration_s);
-    if (v.empty())
-        return 0.0;
-    std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
-    return std::sqrt(v[v.size() / 2]) * 60.0;
-}
 
 // The sample interval the Kalman filter's R = N^2 / tau0 needs: the median positive step of t_s (robust to
 // the holes a fault leaves), 0.01 s when the stream has fewer than two samples.
@@ -59,7 +47,29 @@ struct Context {
     const AnalysisOptions& options;
     std::vector<PositionMean> means;
     bool rotating = false;
+    // Without a given noise model: the one the run's dwells imply (noiseFromDwells), for the methods that
+    // cannot see correlated bias in their own residuals (two-, four-position, Kalman).
+    std::optional<NoiseModel> inferred;
+    const std::optional<NoiseModel>& noise() const { return options.noise ? options.noise : inferred; }
 };
+
+constexpr const char* kInferredBasis = "inferred noise model";
+
+// A method run on the inferred model says so: its sigma rests on the run's own scatter, not a sensor's Allan
+// characterisation.
+void markInferred(const Context& c, HeadingEstimate& e) {
+    if (c.options.noise || !c.inferred)
+        return;
+    if (e.sigma_basis == "noise model")
+        e.sigma_basis = kInferredBasis;
+    char buf[300];
+    std::snprintf(buf, sizeof buf,
+                  "sigma rests on the noise inferred from this run: ARW %.3g deg/sqrt h from the dwells' "
+                  "scatter, bias instability %.3g deg/h from the fit's residuals (give --sensor for the "
+                  "sensor's own model)",
+                  c.inferred->arw_deg_per_sqrt_h, c.inferred->bias_instability_deg_per_h);
+    e.diagnostics.push_back(buf);
+}
 
 HeadingEstimate continuous(const Context& c) {
     ContinuousOptions co;
@@ -82,10 +92,8 @@ HeadingEstimate fit(const Context& c) {
 HeadingEstimate kalman(const Context& c) {
     filter::HeadingKalman::Options ko;
     ko.latitude_deg = c.options.latitude_deg;
-    if (c.options.noise)
-        ko.noise = *c.options.noise;
-    else
-        ko.noise.arw_deg_per_sqrt_h = arwFromDwells(c.means);
+    if (c.noise())
+        ko.noise = *c.noise();
     ko.sample_interval_s = medianInterval(c.samples);
     if (!(ko.noise.arw_deg_per_sqrt_h > 0.0)) {
         HeadingEstimate e;
@@ -107,9 +115,7 @@ HeadingEstimate kalman(const Context& c) {
     if (!e.valid && c.means.empty() && !c.rotating)
         e.error = kNoDwells;
     e.positions = c.means;
-    if (!c.options.noise)
-        e.diagnostics.push_back(
-            "tuned from the dwells' white noise only (give --sensor for bias instability)");
+    markInferred(c, e);
     return e;
 }
 
@@ -118,10 +124,16 @@ HeadingEstimate run(const Context& c, Method m) {
     case Method::Default:
     case Method::Fit:
         return fit(c);
-    case Method::TwoPosition:
-        return estimateTwoPosition(c.means, c.options.latitude_deg);
-    case Method::FourPosition:
-        return estimateFourPosition(c.means, c.options.latitude_deg);
+    case Method::TwoPosition: {
+        HeadingEstimate e = estimateTwoPosition(c.means, c.options.latitude_deg, c.noise());
+        markInferred(c, e);
+        return e;
+    }
+    case Method::FourPosition: {
+        HeadingEstimate e = estimateFourPosition(c.means, c.options.latitude_deg, c.noise());
+        markInferred(c, e);
+        return e;
+    }
     case Method::Kalman:
         return kalman(c);
     case Method::Continuous:
@@ -181,7 +193,7 @@ AnalysisResult analyze(const std::vector<Sample>& samples, const AnalysisOptions
         r.error = where;
         return r;
     }
-    Context c{samples, options, {}, false};
+    Context c{samples, options, {}, false, std::nullopt};
     // A positions run is never a rotation (its moves add up to turns); a rotation is one whatever its
     // samples say; a bare log is a rotation when the table turned a revolution with no dwell in it.
     if (options.shape != RunShape::Continuous)
@@ -189,6 +201,8 @@ AnalysisResult analyze(const std::vector<Sample>& samples, const AnalysisOptions
     c.rotating = options.shape == RunShape::Continuous ||
                  (options.shape == RunShape::Unknown && c.means.empty() && isRotating(samples));
     r.rotating = c.rotating;
+    if (!options.noise && !c.rotating)
+        c.inferred = noiseFromDwells(c.means);
     if (options.method != Method::All) {
         HeadingEstimate e = run(c, options.method);
         r.estimates.push_back(std::move(e));

@@ -4,6 +4,7 @@
 #include "core/analysis/analysis.h"
 #include "core/experiment/plan.h"
 #include "core/experiment/plan_analysis.h"
+#include "core/math/noise/gyro_model.h"
 #include "core/math/units.h"
 
 #include <QDir>
@@ -49,6 +50,39 @@ std::vector<Sample> positionsStream(double headingDeg, double latitudeDeg,
     return out;
 }
 
+// A static record relabelled as a turntable run (issue #15 "no signal"): the gyro never turned, so the Earth
+// rate on its axis is a constant the fit takes for bias and nothing is modulated; the table column claims
+// `positions` dwells of dwellS at 0, 360/positions, ... deg with moveS of Move before each.
+std::vector<Sample> relabelledStatic(const std::vector<double>& rates, double rateHz, int positions,
+                                     double moveS, double dwellS) {
+    std::vector<Sample> out;
+    const long perMove = std::lround(moveS * rateHz), perDwell = std::lround(dwellS * rateHz);
+    std::size_t i = 0;
+    for (int k = 0; k < positions && i < rates.size(); ++k)
+        for (long j = 0; j < perMove + perDwell && i < rates.size(); ++j, ++i) {
+            Sample s;
+            s.t_s = static_cast<double>(i) / rateHz;
+            s.rate_dps = rates[i];
+            s.table_deg = 360.0 / positions * k;
+            s.phase = j < perMove ? Phase::Move : Phase::Dwell;
+            s.position = k;
+            s.seq = i;
+            out.push_back(s);
+        }
+    return out;
+}
+
+// The simulated paper gyro (scc1300: ARW 0.45 deg/sqrt h, bias instability 1 deg/h, 0.02 deg/s LSB), static
+// at heading `headingDeg`, n samples at its 100 Hz.
+std::vector<double> staticScc1300(double headingDeg, long n, std::uint64_t seed) {
+    const auto spec = sensorPreset("scc1300");
+    noise::GyroModel g(*spec, headingDeg, 29.5, seed);
+    std::vector<double> r(static_cast<std::size_t>(n));
+    for (long i = 0; i < n; ++i)
+        r[static_cast<std::size_t>(i)] = g.rateAt(static_cast<double>(i) / spec->rate_hz, 0.0, 0.0);
+    return r;
+}
+
 struct CliResult {
     int code = -1;
     QByteArray out, err;
@@ -82,6 +116,83 @@ std::map<QString, QJsonObject> byMethod(const QJsonArray& methods) {
 class TestAnalysis : public QObject {
     Q_OBJECT
 private slots:
+    // Issue #15 Build 4: no method may claim a heading (sigma < 60 deg) on more than 5 % of static records
+    // relabelled as turntable runs, with and without the sensor's noise model; every refusal says why.
+    void noSignalIsSaidNotShown_data() {
+        QTest::addColumn<bool>("withSensor");
+        QTest::newRow("no noise model") << false;
+        QTest::newRow("sensor noise model") << true;
+    }
+    void noSignalIsSaidNotShown() {
+        QFETCH(bool, withSensor);
+        const int logs = 40;
+        bool shown = false;
+        std::map<std::string, int> claimed, refused;
+        for (int k = 0; k < logs; ++k) {
+            // 36 positions x (2 s move + 18 s dwell) = 12 min at 100 Hz.
+            const auto rates = staticScc1300(9.0 * k, 72000, 1000 + static_cast<std::uint64_t>(k));
+            const auto samples = relabelledStatic(rates, 100.0, 36, 2.0, 18.0);
+            analysis::AnalysisOptions o;
+            o.method = Method::All;
+            o.latitude_deg = 29.5;
+            if (withSensor)
+                o.noise = sensorPreset("scc1300")->noise;
+            const auto r = analysis::analyze(samples, o);
+            QVERIFY2(r.error.empty(), r.error.c_str());
+            QCOMPARE(r.estimates.size(), std::size_t(4));
+            for (const auto& e : r.estimates) {
+                if (e.valid && e.sigma_deg < 60.0)
+                    ++claimed[e.method];
+                if (!e.valid) {
+                    QVERIFY2(!e.error.empty(), e.method.c_str());
+                    ++refused[e.method];
+                }
+                if (!shown)
+                    qInfo("%s: %s", e.method.c_str(), e.valid ? "valid" : e.error.c_str());
+            }
+            shown = true;
+        }
+        for (const char* m : {"fit", "two-position", "four-position", "kalman"}) {
+            qInfo("%s: claimed a heading on %d of %d no-signal logs, refused %d", m, claimed[m], logs,
+                  refused[m]);
+            QVERIFY2(claimed[m] <= logs / 20, m);
+        }
+    }
+
+    // ... while a real run of the same gyro (36 positions x 100 s, 1 h) keeps every method valid.
+    void aRealRunOfTheSameGyroStaysValid() {
+        const auto spec = sensorPreset("scc1300");
+        for (int k = 0; k < 2; ++k) {
+            const double heading = 40.0 + 100.0 * k;
+            noise::GyroModel g(*spec, heading, 29.5, 77 + static_cast<std::uint64_t>(k));
+            std::vector<Sample> samples;
+            long i = 0;
+            for (int p = 0; p < 36; ++p)
+                for (int j = 0; j < 10500; ++j, ++i) {
+                    Sample s;
+                    s.t_s = i / 100.0;
+                    s.table_deg = 10.0 * p;
+                    s.rate_dps = g.rateAt(s.t_s, s.table_deg, 0.0);
+                    s.phase = j < 500 ? Phase::Move : Phase::Dwell;
+                    s.position = p;
+                    s.seq = static_cast<std::uint64_t>(i);
+                    samples.push_back(s);
+                }
+            analysis::AnalysisOptions o;
+            o.method = Method::All;
+            o.latitude_deg = 29.5;
+            const auto r = analysis::analyze(samples, o);
+            for (const auto& e : r.estimates) {
+                QVERIFY2(e.valid, (e.method + ": " + e.error).c_str());
+                // Two-position cannot tell east from west: either of its solutions.
+                double err = std::fabs(std::remainder(e.heading_deg - heading, 360.0));
+                for (double alt : e.alternative_headings_deg)
+                    err = std::min(err, std::fabs(std::remainder(alt - heading, 360.0)));
+                QVERIFY2(err < 5.0 * e.sigma_deg, e.method.c_str());
+            }
+        }
+    }
+
     void methodNamesRoundTrip() {
         for (Method m : {Method::Default, Method::Fit, Method::TwoPosition, Method::FourPosition,
                          Method::Kalman, Method::Continuous, Method::All})

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace northseek::filter {
 namespace {
@@ -76,6 +77,15 @@ void HeadingKalman::measure(double y, double hc, double hs, double r) {
     p_.noalias() -= ph * (ph.transpose() / s);
 }
 
+void HeadingKalman::noteAngle(double tableDeg) {
+    if (distinctAngles_ >= 3)
+        return;
+    for (int i = 0; i < distinctAngles_; ++i)
+        if (std::fabs(std::remainder(tableDeg - angles_[i], 360.0)) < 1e-6)
+            return;
+    angles_[distinctAngles_++] = tableDeg;
+}
+
 bool HeadingKalman::update(const Sample& sample) {
     if (!std::isfinite(sample.rate_dps) || !std::isfinite(sample.table_deg) || !std::isfinite(sample.t_s))
         return false;
@@ -85,6 +95,7 @@ bool HeadingKalman::update(const Sample& sample) {
         firstT_ = sample.t_s;
     started_ = true;
     lastT_ = sample.t_s;
+    noteAngle(sample.table_deg);
     const double th = units::degToRad(sample.table_deg);
     measure(sample.rate_dps, std::cos(th), -std::sin(th), whiteVarTimesS_ / options_.sample_interval_s);
     ++used_;
@@ -98,8 +109,23 @@ HeadingEstimate HeadingKalman::current() const {
     e.latitude_deg = options_.latitude_deg;
     const Eigen::Matrix2d pcs = p_.topLeftCorner(2, 2);
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(pcs);
-    if (used_ == 0 || eig.eigenvalues().maxCoeff() > 0.25 * componentPriorVariance()) {
+    if (used_ == 0 || distinctAngles_ < 3) {
         e.error = "heading not observable yet: the table must dwell at 3 or more angles (or rotate)";
+        return e;
+    }
+    // With 3 or more angles the components are observable in principle; what is left of the prior then is
+    // the noise model saying this much data cannot pin them down (large bias instability or rate random walk
+    // against a short run). The prior is (2 omega_e)^2 per component: above a quarter of it, sigma_c exceeds
+    // the whole Earth rate.
+    if (eig.eigenvalues().maxCoeff() > 0.25 * componentPriorVariance()) {
+        char buf[400];
+        std::snprintf(buf, sizeof buf,
+                      "the heading is not determined: with this noise model (bias instability %.3g deg/h, "
+                      "rate random walk %.3g deg/h/sqrt h) the heading components' uncertainty %.3g deg/h "
+                      "exceeds the Earth rate after %.0f s; measure longer or check the noise model",
+                      options_.noise.bias_instability_deg_per_h, options_.noise.rrw_deg_per_h_per_sqrt_h,
+                      units::degPerSToDegPerH(std::sqrt(eig.eigenvalues().maxCoeff())), lastT_ - firstT_);
+        e.error = buf;
         return e;
     }
     northfinding::setHeadingFromComponents(e, x_(0), x_(1), pcs(0, 0), pcs(1, 1), pcs(0, 1),
@@ -171,6 +197,7 @@ HeadingKalman::Smoothed HeadingKalman::smooth(const std::vector<Sample>& samples
             flush();
         if (count == 0)
             blockStart = s.t_s;
+        kf.noteAngle(s.table_deg);
         const double th = units::degToRad(s.table_deg);
         sumY += s.rate_dps;
         sumC += std::cos(th);

@@ -61,6 +61,9 @@ public:
 private:
     void predict(double dt);
     void measure(double y, double hc, double hs, double r);
+    // Remembers up to 3 distinct table angles: fewer cannot separate c, s and the bias, so "not observable"
+    // then means the plan, not the noise.
+    void noteAngle(double tableDeg);
 
     Options options_;
     Vector x_;
@@ -72,6 +75,8 @@ private:
     bool started_ = false;
     long used_ = 0;
     double firstT_ = 0.0;
+    double angles_[3] = {0.0, 0.0, 0.0};
+    int distinctAngles_ = 0;
 };
 
 } // namespace northseek::filter

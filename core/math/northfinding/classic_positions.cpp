@@ -2,13 +2,16 @@
 // fit.
 #include "core/math/northfinding/estimator_internal.h"
 #include "core/math/northfinding/estimators.h"
+#include "core/math/northfinding/noise_covariance.h"
 #include "core/math/units.h"
 
 #include <Eigen/Dense>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <optional>
 
 namespace northseek::northfinding {
 
@@ -49,6 +52,65 @@ Pooled pool(const std::vector<PositionMean>& means, double angle, double tol) {
     return p;
 }
 
+// The weights pool() gives each dwell of `angle` (zero elsewhere), so that a noise model's covariance of the
+// dwell means can be carried through the pooling: cov(pool_k, pool_l) = w_k^T Sigma w_l.
+Eigen::VectorXd poolWeights(const std::vector<PositionMean>& means, double angle, double tol) {
+    Eigen::VectorXd w = Eigen::VectorXd::Zero(static_cast<long>(means.size()));
+    bool haveSem = true;
+    for (const auto& m : means)
+        if (sameAngle(m.table_deg, angle, tol) && !(m.sem_dps > 0.0 && std::isfinite(m.sem_dps)))
+            haveSem = false;
+    for (std::size_t i = 0; i < means.size(); ++i)
+        if (sameAngle(means[i].table_deg, angle, tol))
+            w(static_cast<long>(i)) = haveSem ? 1.0 / (means[i].sem_dps * means[i].sem_dps) : 1.0;
+    const double sum = w.sum();
+    return sum > 0.0 ? Eigen::VectorXd(w / sum) : w;
+}
+
+// Covariance of the pooled means under the noise model (noise_covariance.h); empty when a dwell has no
+// duration (the model needs each dwell's interval).
+std::optional<Eigen::MatrixXd> pooledCovariance(const std::vector<PositionMean>& means,
+                                                const std::vector<Eigen::VectorXd>& weights,
+                                                const NoiseModel& model) {
+    std::vector<Interval> iv;
+    for (const auto& m : means) {
+        if (!(m.duration_s > 0.0))
+            return std::nullopt;
+        iv.push_back({m.t_mid_s - 0.5 * m.duration_s, m.t_mid_s + 0.5 * m.duration_s});
+    }
+    const Eigen::MatrixXd sigma = meanCovariance(model, iv);
+    const long k = static_cast<long>(weights.size());
+    Eigen::MatrixXd w(static_cast<long>(means.size()), k);
+    for (long j = 0; j < k; ++j)
+        w.col(j) = weights[static_cast<std::size_t>(j)];
+    return Eigen::MatrixXd(w.transpose() * sigma * w);
+}
+
+// Two positions cannot see whether the Earth rate modulates the signal at all (w1 - w2 = 0 is heading east).
+// When the run dwelt at 3 or more angles, the sine fit over all of them can: a run whose dwells show no
+// significant Earth-rate amplitude has no two-position heading either.
+std::string otherDwellsShowNoSignal(const std::vector<PositionMean>& means, double latitudeDeg,
+                                    const std::optional<NoiseModel>& noise, double tol) {
+    std::vector<double> angles;
+    for (const auto& m : means) {
+        bool seen = false;
+        for (double a : angles)
+            seen = seen || sameAngle(a, m.table_deg, tol);
+        if (!seen)
+            angles.push_back(m.table_deg);
+    }
+    if (angles.size() < 3)
+        return {};
+    FitOptions fo;
+    fo.latitude_deg = latitudeDeg;
+    fo.noise = noise;
+    const HeadingEstimate fit = estimateFit(means, fo);
+    if (fit.valid || fit.error.empty() || !(fit.var_c > 0.0 || fit.var_s > 0.0))
+        return {};
+    return "the run's dwells at " + std::to_string(angles.size()) +
+           " angles show no Earth-rate modulation, so two-position has nothing to measure: " + fit.error;
+}
+
 void addTwoPositionDiagnostics(HeadingEstimate& e, double alpha) {
     e.diagnostics.push_back(fmt("two-position cannot tell east from west: %.2f deg is equally consistent",
                                 e.alternative_headings_deg.front()));
@@ -63,7 +125,8 @@ void addTwoPositionDiagnostics(HeadingEstimate& e, double alpha) {
 
 } // namespace
 
-HeadingEstimate estimateTwoPosition(const std::vector<PositionMean>& means, double latitudeDeg) {
+HeadingEstimate estimateTwoPosition(const std::vector<PositionMean>& means, double latitudeDeg,
+                                    const std::optional<NoiseModel>& noise) {
     const std::string method = "two-position";
     if (auto msg = validateLatitude(latitudeDeg); !msg.empty())
         return invalid(method, msg);
@@ -83,14 +146,21 @@ HeadingEstimate estimateTwoPosition(const std::vector<PositionMean>& means, doub
     e.valid = true;
     e.latitude_deg = latitudeDeg;
     const double r = (p1.mean - p2.mean) / (2.0 * a);
-    if (std::fabs(r) > 1.0)
-        e.diagnostics.push_back(
-            fmt("(w1 - w2) / 2A = %.3f exceeds 1 in magnitude (noise, wrong latitude or scale "
-                "factor): clipped",
-                r));
     const double rc = std::clamp(r, -1.0, 1.0);
     const double alpha = std::acos(rc); // azimuth of the axis at th1, in [0, pi]: east/west ambiguous
-    const double sr = std::sqrt(p1.sem * p1.sem + p2.sem * p2.sem) / (2.0 * a);
+    // var(w1 - w2): from the noise model's covariance of the dwell means when given (correlated bias between
+    // the two dwells), else the dwells' white standard errors.
+    double varDiff = p1.sem * p1.sem + p2.sem * p2.sem;
+    e.sigma_basis = "white";
+    if (noise) {
+        const auto cov = pooledCovariance(
+            means, {poolWeights(means, th1, tol), poolWeights(means, th1 + 180.0, tol)}, *noise);
+        if (cov) {
+            varDiff = (*cov)(0, 0) + (*cov)(1, 1) - 2.0 * (*cov)(0, 1);
+            e.sigma_basis = "noise model";
+        }
+    }
+    const double sr = std::sqrt(varDiff) / (2.0 * a);
     // d alpha / d r = 1 / sqrt(1 - r^2); at |r| -> 1 the error is sqrt(2 |dr|) instead, whose rms is
     // sqrt(0.8 sigma_r): the floor on 1 - r^2 joins the two regimes.
     const double sa = std::isfinite(sr) ? sr / std::sqrt(std::max(1.0 - rc * rc, 1.25 * sr)) : kNaN;
@@ -106,7 +176,6 @@ HeadingEstimate estimateTwoPosition(const std::vector<PositionMean>& means, doub
     e.bias_dps = 0.5 * (p1.mean + p2.mean);
     e.c_dps = a * std::cos(degToRad(e.heading_deg));
     e.s_dps = a * std::sin(degToRad(e.heading_deg));
-    e.sigma_basis = "white";
     e.positions = means;
     for (const auto& m : means)
         if (sameAngle(m.table_deg, th1, tol) || sameAngle(m.table_deg, th1 + 180.0, tol))
@@ -116,11 +185,33 @@ HeadingEstimate estimateTwoPosition(const std::vector<PositionMean>& means, doub
         e.error = "two-position needs the standard error of each dwell (at least 2 samples each)";
         return e;
     }
+    // |r| = |cos(psi + theta1)| <= 1: beyond 1 by more than 3.29 sigma_r (two-sided 0.1 %) the difference of
+    // the dwells is not the Earth rate; within that, noise (clipped).
+    if (std::fabs(r) > 1.0 + 3.2905267314919255 * sr) {
+        char buf[400];
+        std::snprintf(buf, sizeof buf,
+                      "(w1 - w2) / 2A = %.3f +- %.3f is outside [-1, 1] beyond its noise: the difference of "
+                      "the two dwells is not the Earth rate (wrong latitude or scale factor, a saturated "
+                      "gyro, bias wander between the dwells, or the table did not turn)",
+                      r, sr);
+        e.valid = false;
+        e.error = buf;
+        return e;
+    }
+    if (std::fabs(r) > 1.0)
+        e.diagnostics.push_back(
+            fmt("(w1 - w2) / 2A = %.3f exceeds 1 in magnitude within its noise: clipped", r));
+    if (std::string why = otherDwellsShowNoSignal(means, latitudeDeg, noise, tol); !why.empty()) {
+        e.valid = false;
+        e.error = why;
+        return e;
+    }
     addTwoPositionDiagnostics(e, alpha);
     return e;
 }
 
-HeadingEstimate estimateFourPosition(const std::vector<PositionMean>& means, double latitudeDeg) {
+HeadingEstimate estimateFourPosition(const std::vector<PositionMean>& means, double latitudeDeg,
+                                     const std::optional<NoiseModel>& noise) {
     const std::string method = "four-position";
     if (std::isfinite(latitudeDeg))
         if (auto msg = validateLatitude(latitudeDeg); !msg.empty())
@@ -149,11 +240,26 @@ HeadingEstimate estimateFourPosition(const std::vector<PositionMean>& means, dou
     Eigen::Matrix2d rot;
     rot << ct, st, -st, ct;
     const Eigen::Vector2d cs = rot * Eigen::Vector2d(cp, sp);
-    const Eigen::Matrix2d cov = rot * Eigen::Vector2d(vcp, vsp).asDiagonal() * rot.transpose();
+    Eigen::Matrix2d covP = Eigen::Vector2d(vcp, vsp).asDiagonal();
+    std::string basis = "white";
+    if (noise) {
+        // (c', s') = L (w0, w90, w180, w270) with the pooled means' covariance from the noise model: the
+        // correlated bias between dwells is what the white standard errors miss.
+        std::vector<Eigen::VectorXd> wts;
+        for (int k = 0; k < 4; ++k)
+            wts.push_back(poolWeights(means, th0 + 90.0 * k, tol));
+        if (const auto cov4 = pooledCovariance(means, wts, *noise)) {
+            Eigen::Matrix<double, 2, 4> l;
+            l << 0.5, 0.0, -0.5, 0.0, 0.0, -0.5, 0.0, 0.5;
+            covP = l * (*cov4) * l.transpose();
+            basis = "noise model";
+        }
+    }
+    const Eigen::Matrix2d cov = rot * covP * rot.transpose();
     HeadingEstimate e;
     e.method = method;
     setHeadingFromComponents(e, cs(0), cs(1), cov(0, 0), cov(1, 1), cov(0, 1), latitudeDeg);
-    e.sigma_basis = "white";
+    e.sigma_basis = basis;
     e.bias_dps = 0.25 * (p[0].mean + p[1].mean + p[2].mean + p[3].mean);
     e.positions = means;
     for (const auto& m : means)

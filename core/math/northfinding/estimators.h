@@ -79,17 +79,28 @@ HeadingEstimate estimateFit(const std::vector<PositionMean>& means, const FitOpt
 HeadingEstimate estimateFit(const std::vector<Sample>& samples, const FitOptions& options,
                             const DwellOptions& dwell = {});
 
+// The noise model a run implies when none is given: ARW from the dwells' own scatter, bias instability from
+// the N-position fit's residuals (the flicker level that makes its chi2 per dof 1; 0 when the residuals are
+// white, or with too few dwells to tell). Empty without a dwell with a standard error and a duration.
+std::optional<NoiseModel> noiseFromDwells(const std::vector<PositionMean>& means);
+
 // ---- Two-position arccos (paper eq. 9), kept for comparison ----
 // Uses the first dwell and the first later dwell 180 deg from it (means of repeats are pooled).
 // psi + theta1 = acos((w1 - w2) / (2 A)): needs A (latitude, scale factor) exactly, cannot tell east from
 // west (alternative_headings_deg holds the mirror solution), and sigma = ARW / (A sqrt(T) |sin(psi +
 // theta1)|).
-HeadingEstimate estimateTwoPosition(const std::vector<PositionMean>& means, double latitudeDeg);
+// With a noise model, var(w1 - w2) comes from its covariance of the dwell means (sigma_basis "noise model").
+// Invalid when (w1 - w2) / 2A is outside [-1, 1] beyond its noise, or when the run also dwelt at 3 or more
+// angles and the fit over them finds no Earth-rate signal (checkSignal).
+HeadingEstimate estimateTwoPosition(const std::vector<PositionMean>& means, double latitudeDeg,
+                                    const std::optional<NoiseModel>& noise = std::nullopt);
 
 // ---- Four-position atan2 ----
 // Uses dwells at theta0, theta0 + 90, + 180, + 270 (theta0 = the first dwell's angle; repeats pooled):
 // psi + theta0 = atan2(w270 - w90, w0 - w180). No A needed.
-HeadingEstimate estimateFourPosition(const std::vector<PositionMean>& means, double latitudeDeg);
+// With a noise model, the covariance of (c, s) comes from its covariance of the dwell means.
+HeadingEstimate estimateFourPosition(const std::vector<PositionMean>& means, double latitudeDeg,
+                                     const std::optional<NoiseModel>& noise = std::nullopt);
 
 // ---- Continuous rotation (carouseling) ----
 struct ContinuousOptions {
@@ -103,10 +114,27 @@ struct ContinuousOptions {
 };
 HeadingEstimate estimateContinuous(const std::vector<Sample>& samples, const ContinuousOptions& options);
 
+// ---- Is there a signal at all? (METHOD.md section 3.8) ----
+// Under no Earth-rate signal the fitted (c, s) is N(0, Sigma), so d^2 = (c, s) Sigma^-1 (c, s)^T is
+// chi-square with 2 dof: P(d^2 > x) = exp(-x / 2) (for Sigma = sigma^2 I, |(c, s)| / sigma is Rayleigh).
+// d >= sqrt(-2 ln 0.01) = 3.035 lets through 1 % of runs that carry no signal at all.
+inline constexpr double kNoSignalThreshold = 3.0348542587702925;
+// An amplitude is the Earth rate at the given latitude when |amp - omega_e cos(lat)| <= 10 % of it (scale
+// factor, a few degrees of latitude, tilt: model error) + 3.29 radial sigma (two-sided 0.1 %).
+inline constexpr double kAmplitudeTolerance = 0.10;
+inline constexpr double kAmplitudeZ = 3.2905267314919255;
+struct SignalCheck {
+    double significance = 0.0;       // d above
+    bool significant = false;        // d >= kNoSignalThreshold
+    bool amplitudeConsistent = true; // false only when the latitude is known and the amplitude misses it
+};
+SignalCheck checkSignal(double c, double s, double varC, double varS, double covCS, double latitudeDeg);
+
 // ---- Shared helper ----
 // Fills heading_deg, sigma_deg, ci95, amplitude (+ sigma), latitude_from_amplitude_deg, c/s/var fields, and
-// the amplitude diagnostic when latitudeDeg is finite. `z` is the two-sided 95 % quantile used for the
-// interval.
+// the amplitude diagnostic when latitudeDeg is finite. Sets valid = false with the reason in `error` when
+// checkSignal() finds no significant amplitude or one that is not the Earth rate at latitudeDeg. `z` is the
+// two-sided 95 % quantile used for the interval.
 void setHeadingFromComponents(HeadingEstimate& e, double c, double s, double varC, double varS, double covCS,
                               double latitudeDeg, double z = 1.959963984540054);
 

@@ -6,7 +6,9 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace northseek::northfinding::detail {
 
@@ -115,3 +117,28 @@ std::string whitenFit(const std::vector<PositionMean>& means, const FitOptions& 
 }
 
 } // namespace northseek::northfinding::detail
+
+namespace northseek::northfinding {
+
+// ARW: the median over dwells of sem^2 * duration = N^2 (white noise: var(mean over tau) = N^2 / tau), robust
+// to the odd disturbed dwell. B: the flicker level fitFlickerLevel() needs to explain the fit's residuals
+// (the slow bias wander between dwells, which no single dwell's scatter shows), 0 when they need none.
+std::optional<NoiseModel> noiseFromDwells(const std::vector<PositionMean>& means) {
+    std::vector<double> v;
+    for (const auto& m : means)
+        if (m.sem_dps > 0.0 && std::isfinite(m.sem_dps) && m.duration_s > 0.0)
+            v.push_back(m.sem_dps * m.sem_dps * m.duration_s);
+    if (v.empty())
+        return std::nullopt;
+    std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
+    NoiseModel model;
+    model.arw_deg_per_sqrt_h = std::sqrt(v[v.size() / 2]) * 60.0;
+    FitOptions fo;
+    detail::FitDesign d;
+    detail::Weighting w;
+    if (detail::buildFitDesign(means, fo, d).empty() && detail::whitenFit(means, fo, d, w).empty())
+        model.bias_instability_deg_per_h = w.fittedFlicker;
+    return model;
+}
+
+} // namespace northseek::northfinding

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 namespace northseek::northfinding {
@@ -23,15 +24,10 @@ std::string validateLatitude(double latitudeDeg) {
 
 namespace {
 
-// What the amplitude says about the run: not significant (nothing measured), a wide interval, or (latitude
-// known) an amplitude that misses the Earth rate there by more than 3 sigma and at least 10 %.
+// What the amplitude says about the run when it is significant: a wide interval, or (latitude known) an
+// amplitude that misses the Earth rate there by more than 3 sigma and at least 10 %.
 void addAmplitudeDiagnostics(HeadingEstimate& e, double amp, double sigma, double latitudeDeg) {
-    if (amp < 2.0 * e.amplitude_sigma_dps)
-        e.diagnostics.push_back(fmt("the Earth-rate amplitude (%.3g deg/h) is not significant against its "
-                                    "uncertainty (%.3g deg/h): the heading is unreliable; measure longer",
-                                    units::degPerSToDegPerH(amp),
-                                    units::degPerSToDegPerH(e.amplitude_sigma_dps)));
-    else if (sigma > 20.0)
+    if (sigma > 20.0)
         e.diagnostics.push_back(fmt("sigma %.1f deg is large: the interval is only approximate", sigma));
     if (std::isfinite(latitudeDeg)) {
         const double expected = units::horizontalEarthRateDegPerS(latitudeDeg);
@@ -43,7 +39,60 @@ void addAmplitudeDiagnostics(HeadingEstimate& e, double amp, double sigma, doubl
     }
 }
 
+// The amplitude test of METHOD.md section 3.8: refuse the heading (valid false, `error` says why) when the
+// amplitude is not significantly above zero, or not the Earth rate at the given latitude beyond its noise and
+// a model tolerance.
+void refuseWithoutSignal(HeadingEstimate& e, double c, double s, double varC, double varS, double covCS,
+                         double latitudeDeg) {
+    const SignalCheck chk = checkSignal(c, s, varC, varS, covCS, latitudeDeg);
+    if (chk.significant && chk.amplitudeConsistent)
+        return;
+    e.valid = false;
+    char buf[512];
+    const double ampH = units::degPerSToDegPerH(e.amplitude_dps);
+    const double sigH = units::degPerSToDegPerH(e.amplitude_sigma_dps);
+    if (!chk.significant)
+        std::snprintf(buf, sizeof buf,
+                      "no Earth-rate signal: the fitted amplitude %.3g deg/h is %.2f times its noise (%.3g "
+                      "deg/h), below the %.2f that 99 %% of runs without any signal stay under; is the "
+                      "sensitive axis vertical, the table not turning, the gyro saturated, or the run too "
+                      "short for this gyro?",
+                      ampH, chk.significance, sigH, kNoSignalThreshold);
+    else
+        std::snprintf(buf, sizeof buf,
+                      "the fitted amplitude %.3g +- %.2g deg/h is not the Earth rate at latitude %.2f deg "
+                      "(%.3g deg/h): wrong latitude or scale factor, a saturated or tilted gyro, or bias "
+                      "wander between dwells posing as signal",
+                      ampH, sigH, latitudeDeg,
+                      units::degPerSToDegPerH(units::horizontalEarthRateDegPerS(latitudeDeg)));
+    e.error = buf;
+}
+
 } // namespace
+
+SignalCheck checkSignal(double c, double s, double varC, double varS, double covCS, double latitudeDeg) {
+    SignalCheck out;
+    // d^2 = (c, s) Sigma^-1 (c, s)^T; a singular Sigma (noise-free data) leaves any non-zero amplitude
+    // infinitely significant.
+    const double det = varC * varS - covCS * covCS;
+    const double amp = std::hypot(c, s);
+    if (det > 0.0) {
+        const double d2 = (varS * c * c - 2.0 * covCS * c * s + varC * s * s) / det;
+        out.significance = std::sqrt(std::max(0.0, d2));
+    } else {
+        out.significance = amp > 0.0 ? std::numeric_limits<double>::infinity() : 0.0;
+    }
+    out.significant = out.significance >= kNoSignalThreshold;
+    if (std::isfinite(latitudeDeg) && amp > 0.0) {
+        // Radial standard deviation: the (c, s) covariance projected on the direction of (c, s).
+        const double radial =
+            std::sqrt(std::max(0.0, c * c * varC + s * s * varS + 2.0 * c * s * covCS)) / amp;
+        const double expected = units::horizontalEarthRateDegPerS(latitudeDeg);
+        out.amplitudeConsistent =
+            std::fabs(amp - expected) <= kAmplitudeTolerance * expected + kAmplitudeZ * radial;
+    }
+    return out;
+}
 
 void setHeadingFromComponents(HeadingEstimate& e, double c, double s, double varC, double varS, double covCS,
                               double latitudeDeg, double z) {
@@ -81,7 +130,9 @@ void setHeadingFromComponents(HeadingEstimate& e, double c, double s, double var
         ratio <= 1.0 ? radToDeg(std::acos(ratio)) : std::numeric_limits<double>::quiet_NaN();
     e.latitude_deg = latitudeDeg;
     e.valid = true;
-    addAmplitudeDiagnostics(e, amp, sigma, latitudeDeg);
+    refuseWithoutSignal(e, c, s, varC, varS, covCS, latitudeDeg);
+    if (e.valid)
+        addAmplitudeDiagnostics(e, amp, sigma, latitudeDeg);
 }
 
 } // namespace northseek::northfinding

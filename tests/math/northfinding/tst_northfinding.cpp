@@ -162,7 +162,7 @@ private slots:
         const double semDps = 30.0 / 3600.0; // 30 deg/h per mean, as a 3-minute MEMS dwell gives
         std::mt19937 gen(7);
         std::normal_distribution<double> noise(0.0, semDps);
-        int covered = 0, runs = 0, inflated = 0;
+        int covered = 0, runs = 0, inflated = 0, refused = 0;
         for (int r = 0; r < 400; ++r) {
             const double h = 9.0 * (r % 40);
             std::vector<PositionMean> means;
@@ -180,15 +180,25 @@ private slots:
             o.latitude_deg = lat;
             o.drift = DriftModel::None;
             const auto e = estimateFit(means, o);
-            QVERIFY(e.valid);
-            QVERIFY(e.sigma_deg <= 180.0);
+            // A 20 deg arc barely sees the sine: most runs have no significant amplitude, or one noise has
+            // stretched far past the Earth rate, and are refused with the reason (checkSignal).
             inflated += e.amplitude_dps > 3.0 * a ? 1 : 0;
+            if (!e.valid) {
+                QVERIFY2(e.error.find("no Earth-rate signal") != std::string::npos ||
+                             e.error.find("is not the Earth rate at latitude") != std::string::npos,
+                         e.error.c_str());
+                ++refused;
+                continue;
+            }
+            QVERIFY(e.sigma_deg <= 180.0);
             covered += covers(e, h) ? 1 : 0;
             ++runs;
         }
-        qInfo("short arc: amplitude > 3x Earth rate in %d of %d, 95 %% coverage %.1f %%", inflated, runs,
-              100.0 * covered / runs);
-        QVERIFY(inflated > runs / 2); // the case this is about
+        qInfo("short arc: amplitude > 3x Earth rate in %d of 400, refused %d, 95 %% coverage of the rest "
+              "%.1f %%",
+              inflated, refused, runs ? 100.0 * covered / runs : 0.0);
+        QVERIFY(inflated > 200); // the case this is about
+        QVERIFY(refused > 200);  // ... and it is said, not shown as a heading
         QVERIFY2(covered >= 0.93 * runs, qPrintable(QString::number(covered)));
     }
 
@@ -319,13 +329,22 @@ private slots:
         }
         FitOptions o;
         o.latitude_deg = kLat;
+        // 40 % low, far beyond its noise and the 10 % model tolerance: not the Earth rate, refused.
         const auto e = estimateFit(means, o);
-        QVERIFY(e.valid);
-        bool found = false;
-        for (const auto& d : e.diagnostics)
-            found =
-                found || d.find("amplitude 40 % below the Earth rate at this latitude") != std::string::npos;
-        QVERIFY(found);
+        QVERIFY(!e.valid);
+        QVERIFY2(e.error.find("is not the Earth rate at latitude 29.50 deg") != std::string::npos,
+                 e.error.c_str());
+        // 8 % low: within the tolerance (a scale factor or latitude slightly off), still a heading.
+        for (auto& m : means)
+            m.mean_rate_dps *= 0.92 / 0.6;
+        const auto ok = estimateFit(means, o);
+        QVERIFY2(ok.valid, ok.error.c_str());
+        QVERIFY(std::fabs(headingError(ok.heading_deg, 10.0)) < 1e-6);
+        // Without a latitude there is nothing to compare with: the 40 % low amplitude is a heading.
+        o.latitude_deg = kNaN;
+        for (auto& m : means)
+            m.mean_rate_dps *= 0.6 / 0.92;
+        QVERIFY(estimateFit(means, o).valid);
     }
 
     // ---------------- Monte Carlo: the limit, uniform in heading, coverage ----------------
