@@ -1,5 +1,5 @@
 # The executables as a user meets them: --version, --help, exit codes, and the window opening.
-northseek_add_qtest(tst_app SOURCES tst_app.cpp
+northseek_add_qtest(tst_app ISOLATED SOURCES tst_app.cpp
                     LIBS northseek_gui northseek_widgets northseek_core northseek_resources Qt6::Widgets)
 target_compile_definitions(tst_app PRIVATE
     NORTHSEEK_GUI_EXE="$<TARGET_FILE:northseek>" NORTHSEEK_CLI_EXE="$<TARGET_FILE:northseek-cli>"

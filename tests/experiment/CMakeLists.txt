@@ -4,13 +4,13 @@ northseek_add_qtest(tst_plan SOURCES tst_plan.cpp LIBS northseek_experiment nort
 add_executable(session_writer_child session_writer_child.cpp)
 target_link_libraries(session_writer_child PRIVATE northseek_recording Qt6::Core)
 northseek_target_warnings(session_writer_child)
-northseek_add_qtest(tst_session SOURCES tst_session.cpp LIBS northseek_recording)
+northseek_add_qtest(tst_session ISOLATED SOURCES tst_session.cpp LIBS northseek_recording)
 target_compile_definitions(tst_session PRIVATE NORTHSEEK_WRITER_CHILD="$<TARGET_FILE:session_writer_child>")
 add_dependencies(tst_session session_writer_child)
 northseek_add_qtest(tst_sequencer SOURCES tst_sequencer.cpp LIBS northseek_experiment)
 
 # End to end through the built northseek-cli (run --sim over ptys, analyze, kill -9, faults, SIGINT, simulate).
-northseek_add_qtest(tst_run SOURCES tst_run.cpp LIBS northseek_experiment northseek_resources TIMEOUT 240)
+northseek_add_qtest(tst_run ISOLATED SOURCES tst_run.cpp LIBS northseek_experiment northseek_resources TIMEOUT 240)
 target_compile_definitions(tst_run PRIVATE NORTHSEEK_CLI_EXE="$<TARGET_FILE:northseek-cli>")
 add_dependencies(tst_run northseek-cli)
 northseek_add_qtest(tst_run_soak SOURCES tst_run_soak.cpp LIBS Qt6::Core LABELS soak TIMEOUT 3600)

@@ -1,4 +1,4 @@
 # The report writer end to end: northseek-cli report on generated session folders, checked with poppler-utils.
-northseek_add_qtest(tst_report SOURCES tst_report.cpp LIBS northseek_report Qt6::Widgets TIMEOUT 240)
+northseek_add_qtest(tst_report ISOLATED SOURCES tst_report.cpp LIBS northseek_report Qt6::Widgets TIMEOUT 240)
 target_compile_definitions(tst_report PRIVATE NORTHSEEK_CLI_EXE="$<TARGET_FILE:northseek-cli>")
 add_dependencies(tst_report northseek-cli)
