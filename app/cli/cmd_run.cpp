@@ -164,9 +164,21 @@ int runRun(const QStringList& args) {
                             .arg(live.sigma_deg, 0, 'f', 2);
             printErr(line);
         });
-    QObject::connect(&exp, &experiment::Experiment::eventRaised, [quiet](const stream::Event& e) {
-        if (!quiet && (e.isProblem() || e.kind == stream::EventKind::Recovery))
-            printErr(QStringLiteral("run: %1: %2").arg(stream::eventKindName(e.kind), e.message));
+    // A lossy link can have a gap a second: the first few are shown, the rest are counted (events.csv has
+    // every one, session.json "gaps" the totals).
+    int gapLines = 0;
+    constexpr int kGapLines = 3;
+    QObject::connect(&exp, &experiment::Experiment::eventRaised, [quiet, &gapLines](const stream::Event& e) {
+        if (quiet || !(e.isProblem() || e.kind == stream::EventKind::Recovery))
+            return;
+        if (e.kind == stream::EventKind::Fault && e.message.startsWith(QLatin1String("gyro data gap")) &&
+            ++gapLines > kGapLines) {
+            if (gapLines == kGapLines + 1)
+                printErr(QStringLiteral("run: further gyro data gaps are not shown here (every one is in "
+                                        "events.csv; session.json \"gaps\" has the totals)"));
+            return;
+        }
+        printErr(QStringLiteral("run: %1: %2").arg(stream::eventKindName(e.kind), e.message));
     });
 
     // SIGINT/SIGTERM -> a clean abort through the event loop (self-pipe: the handler only writes a byte).

@@ -217,6 +217,9 @@ void Experiment::finish(Sequencer::State st, const QString& message) {
             QStringLiteral("results"),
             resultsPerMethod(seq_->recordedSamples(),
                              planAnalysisOptions(seq_->plan(), config_.latitude_deg, d->sensorNoise)));
+    const Sequencer::GapStats& g = seq_->gapStats();
+    recordGaps(&d->session, g.gaps, g.missedSamples, g.missingS, g.longestS, g.repeats, g.repeatLostS);
+    // "samples" is set again by the writer as it replaces session.json: the rows it wrote by then.
     recordEnd(&d->session, st, message, d->writer.stats().samples);
     d->writer.updateSession(d->session);
     d->gyro->stop();

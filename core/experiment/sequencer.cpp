@@ -157,6 +157,8 @@ void Sequencer::devicesConnected() {
 void Sequencer::beginStep(int step) {
     step_ = step;
     phaseStarted_ = false;
+    attemptGapS_ = 0.0;
+    attemptStartT_ = std::isfinite(lastT_) ? lastT_ : 0.0;
     settleRates_.clear();
     const PlanStep& s = steps_[static_cast<size_t>(step)];
     // Static plans without an angle stay where the table is.
@@ -177,6 +179,7 @@ void Sequencer::moveFinished(double tableDeg) {
     if (state_ == State::Moving) {
         deadline_.stop();
         phaseStarted_ = false;
+        attemptStartT_ = std::isfinite(lastT_) ? lastT_ : 0.0; // a repeat throws away settle and dwell
         // Continuous plans settle after the spin-up instead (beginData).
         if (plan_.settle_s > 0.0 && plan_.scheme != Scheme::Continuous)
             setState(State::Settling);
@@ -239,23 +242,98 @@ bool Sequencer::settleSteady() const {
     return std::fabs(m1 - m2) <= 2.0 * std::sqrt(v1 + v2);
 }
 
-void Sequencer::markAndRoute(Sample& s) {
-    // A jump of more than 5 intervals (and 50 ms) is a hole in the stream, not a new rate: see
-    // repeatAfterGap.
-    bool gap = false;
-    if (std::isfinite(lastT_) && s.t_s > lastT_) {
-        const double step = s.t_s - lastT_;
-        gap = dt_ > 0.0 && step > 5.0 * dt_ && step > 0.05;
-        if (!gap)
+// An interval over 1.5 times the last normal one is a hole in the stream (lost, corrupt or late lines) --
+// unless the next interval is as long: then the gyro's rate changed and nothing was lost. So a long interval
+// is decided one sample later; the hole's event follows the sample after it (the order contract holds).
+void Sequencer::checkInterval(double t) {
+    if (!std::isfinite(lastT_) || !(t > lastT_))
+        return;
+    const double step = t - lastT_;
+    if (havePendingHole_) {
+        havePendingHole_ = false;
+        const double held = pendingHole_.to - pendingHole_.from;
+        if (step > 1.5 * pendingHole_.dt && std::fabs(step - held) <= 0.2 * held) {
+            raise(EventKind::Info,
+                  QStringLiteral("gyro sample interval now %1 s (was %2 s): the output rate changed, no data "
+                                 "lost")
+                      .arg(step, 0, 'g', 6)
+                      .arg(pendingHole_.dt, 0, 'g', 6),
+                  step_);
             dt_ = step;
+            return;
+        }
+        recordHole(pendingHole_, true);
+        if (isFinished())
+            return;
     }
-    const double gapFrom = lastT_;
+    if (dt_ > 0.0 && step > 1.5 * dt_) {
+        pendingHole_ = Hole{lastT_, t, dt_};
+        havePendingHole_ = true;
+    } else {
+        dt_ = step;
+    }
+}
+
+void Sequencer::recordHole(const Hole& h, bool applyPolicy) {
+    const double interval = h.to - h.from;
+    const double missing = std::max(0.0, interval - h.dt);
+    const qint64 missed = std::max<qint64>(1, std::llround(interval / h.dt) - 1);
+    ++gaps_.gaps;
+    gaps_.missedSamples += missed;
+    gaps_.missingS += missing;
+    gaps_.longestS = std::max(gaps_.longestS, missing);
+    const bool inData = state_ == State::Dwelling && step_ >= 0;
+    if (inData)
+        attemptGapS_ += missing;
+    const double length = plan_.scheme == Scheme::Positions ? plan_.dwell_s : planDataTimeS(plan_);
+    const double limit = std::min(opt_.gapRepeatFraction * length, opt_.gapRepeatS);
+    QString what = QStringLiteral("gyro data gap of %1 s after t = %2 s (%3 sample(s) missing)")
+                       .arg(interval, 0, 'f', 3)
+                       .arg(h.from, 0, 'f', 3)
+                       .arg(missed);
+    if (inData)
+        what += QStringLiteral("; this dwell has lost %1 s of %2 s (repeated past %3 s)")
+                    .arg(attemptGapS_, 0, 'f', 3)
+                    .arg(length, 0, 'g', 6)
+                    .arg(limit, 0, 'g', 4);
+    raise(EventKind::Fault, what, step_ >= 0 ? step_ : -1);
+    if (!applyPolicy || !inData || !(attemptGapS_ > limit))
+        return;
+    const double lost = lastT_ - attemptStartT_;
+    const double cap = opt_.maxGapRepeatTimeS > 0.0 ? opt_.maxGapRepeatTimeS : planGyroTimeS(plan_);
+    if (gaps_.repeats >= opt_.maxGapRepeats || gaps_.repeatLostS + lost > cap) {
+        fail(
+            QStringLiteral("gyro data gaps: position %1/%2 lost %3 s of its %4 s dwell (limit %5 s) after %6 "
+                           "repeat(s) (at most %7, throwing away at most %8 s of gyro time); check the gyro "
+                           "link")
+                .arg(step_ + 1)
+                .arg(steps_.size())
+                .arg(attemptGapS_, 0, 'f', 3)
+                .arg(length, 0, 'g', 6)
+                .arg(limit, 0, 'g', 4)
+                .arg(gaps_.repeats)
+                .arg(opt_.maxGapRepeats)
+                .arg(cap, 0, 'g', 6));
+        return;
+    }
+    ++gaps_.repeats;
+    gaps_.repeatLostS += lost;
+    repeatAfterGap(QStringLiteral("dwell lost %1 s to gaps (limit %2 s): repeating position %3/%4 (repeat "
+                                  "%5 of at most %6)")
+                       .arg(attemptGapS_, 0, 'f', 3)
+                       .arg(limit, 0, 'g', 4)
+                       .arg(step_ + 1)
+                       .arg(steps_.size())
+                       .arg(gaps_.repeats)
+                       .arg(opt_.maxGapRepeats));
+}
+
+void Sequencer::markAndRoute(Sample& s) {
+    checkInterval(s.t_s);
+    if (isFinished())
+        return;
     const double lastDt = dt_;
     lastT_ = s.t_s;
-    if (gap && (state_ == State::Settling || state_ == State::Dwelling))
-        repeatAfterGap(QStringLiteral("gyro data gap of %1 s after t = %2 s")
-                           .arg(s.t_s - gapFrom, 0, 'f', 3)
-                           .arg(gapFrom, 0, 'f', 3));
     if (!haveFirst_) {
         firstT_ = s.t_s;
         haveFirst_ = true;
@@ -321,7 +399,9 @@ void Sequencer::markAndRoute(Sample& s) {
             lastLiveEstimateT_ = s.t_s;
             updateEstimate(false);
         }
-        if (phaseOver(s.t_s, phaseStartT_, length, lastDt))
+        // A long interval still undecided (hole or new rate) is judged on the next sample first: a hole
+        // that ate the end of the dwell must still be able to repeat it.
+        if (phaseOver(s.t_s, phaseStartT_, length, lastDt) && !havePendingHole_)
             stepDataDone();
         break;
     }
@@ -411,6 +491,10 @@ void Sequencer::updateEstimate(bool final) {
 }
 
 void Sequencer::finishRun() {
+    if (havePendingHole_) { // the last interval of the run was long: count it, nothing is left to repeat
+        havePendingHole_ = false;
+        recordHole(pendingHole_, false);
+    }
     setState(State::Computing);
     updateEstimate(true);
     finishMessage_ = estimate_.valid || plan_.scheme == Scheme::Static || !opt_.estimator
@@ -460,24 +544,15 @@ void Sequencer::resumeFromPause() {
 }
 
 void Sequencer::repeatAfterGap(const QString& why) {
-    raise(EventKind::Fault, why, step_);
-    raise(EventKind::Recovery,
-          QStringLiteral("data flows again: repeating position %1/%2").arg(step_ + 1).arg(steps_.size()),
-          step_);
+    raise(EventKind::Recovery, why, step_);
     rotating_ = false;
     rotateStarted_ = false;
     beginStep(step_);
 }
 
-void Sequencer::dataGap(double t_s, qint64 missedSamples) {
-    if (state_ != State::Settling && state_ != State::Dwelling)
-        return;
-    // The jump check in markAndRoute sees the same hole when the next sample comes; act once.
-    if (std::isfinite(lastT_) && t_s < lastT_ - 1e-9)
-        return;
-    repeatAfterGap(QStringLiteral("gyro reported %1 missing samples after t = %2 s")
-                       .arg(missedSamples)
-                       .arg(t_s, 0, 'f', 3));
+void Sequencer::dataGap(double, qint64 missedSamples) {
+    if (missedSamples > 0)
+        driverMissed_ += missedSamples;
 }
 
 void Sequencer::note(EventKind kind, const QString& message) {

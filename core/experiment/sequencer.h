@@ -35,7 +35,26 @@ public:
         double reconnectTimeoutS = 30.0; // host seconds to wait for a faulted device before failing
         double connectTimeoutS = 30.0;   // host seconds from start() to devicesConnected()
         double moveTimeoutS = 120.0; // host seconds per move (the driver's own timeout usually fires first)
+        // Gaps are data, not failures: a hole in the gyro stream is recorded (an event, GapStats) and the
+        // dwell goes on (the estimators use each sample's own t_s). A dwell is repeated only when its holes
+        // add up to more than gapRepeatFraction of the dwell or gapRepeatS seconds, whichever is less; at
+        // most maxGapRepeats times per run, and the repeats may throw away at most maxGapRepeatTimeS of gyro
+        // time in total (0: the plan's gyro time). Past either limit the run fails, saying why.
+        double gapRepeatFraction = 0.10;
+        double gapRepeatS = 30.0;
+        int maxGapRepeats = 3;
+        double maxGapRepeatTimeS = 0.0;
         Estimator estimator;
+    };
+
+    // What the holes in the gyro stream cost the run so far (session.json "gaps").
+    struct GapStats {
+        qint64 gaps = 0;          // holes seen (an interval over 1.5 times the last normal one)
+        qint64 missedSamples = 0; // samples missing in them, at the interval before each hole
+        double missingS = 0.0;    // gyro time missing in them, s
+        double longestS = 0.0;    // the longest hole's missing time, s
+        int repeats = 0;          // positions repeated because their dwell lost too much
+        double repeatLostS = 0.0; // gyro time those repeats threw away, s
     };
 
     explicit Sequencer(const Plan& plan, const Options& options, QObject* parent = nullptr);
@@ -58,6 +77,7 @@ public:
     // White-noise extrapolation of the live sigma to the plan's target: T * (sigma / target)^2 - T, from
     // sigma = ARW sqrt(2/T) / A (METHOD.md section 4). NaN without a target or an estimate.
     double timeToTargetS() const;
+    const GapStats& gapStats() const { return gaps_; }
 
 public slots:
     void start(); // idle -> connecting
@@ -76,9 +96,11 @@ public slots:
     void resume();
     void abort(const QString& reason = QString());
     void fail(const QString& reason);
-    // A hole in the gyro stream the driver detected (the sequencer also sees jumps in t_s itself): during a
-    // settle or dwell the position is done again, so every dwell is one contiguous stretch of data.
+    // A hole in the gyro stream the driver detected. The sequencer sees every hole itself in the samples'
+    // t_s (and the driver's report can arrive before the samples that precede it, or count a rate change as
+    // missing samples), so this only counts what drivers reported; the gap policy acts on t_s.
     void dataGap(double t_s, qint64 missedSamples);
+    qint64 driverReportedMissing() const { return driverMissed_; }
     // An event from elsewhere (driver warnings), stamped with the experiment clock and the current position.
     void note(northseek::stream::EventKind kind, const QString& message);
 
@@ -97,6 +119,12 @@ private:
     void finishRun();
     void flushOut();
     void repeatAfterGap(const QString& why);
+    struct Hole {
+        double from = 0.0, to = 0.0; // the samples either side
+        double dt = 0.0;             // the normal interval before it
+    };
+    void checkInterval(double t);
+    void recordHole(const Hole& h, bool applyPolicy);
     void enterPaused(const QString& why);
     void resumeFromPause();
     void markAndRoute(Sample& s);
@@ -118,7 +146,13 @@ private:
     double firstT_ = 0.0;
     bool haveFirst_ = false;
     double lastT_;
-    double dt_ = 0.0;           // last sample interval, s
+    double dt_ = 0.0;              // last normal sample interval, s
+    bool havePendingHole_ = false; // a long interval waiting for the next one: hole, or a new rate?
+    Hole pendingHole_;
+    GapStats gaps_;
+    double attemptGapS_ = 0.0;   // gyro time missing in the current attempt of the current step
+    double attemptStartT_ = 0.0; // gyro time the current attempt of the step began
+    qint64 driverMissed_ = 0;
     double rotateStartT_ = 0.0; // continuous: gyro time of the first sample after the rotate command
     double rotateStartDeg_ = 0.0;
     bool rotating_ = false;

@@ -71,6 +71,17 @@ QJsonArray resultsPerMethod(const std::vector<Sample>& samples, const analysis::
     return out;
 }
 
+void recordGaps(QJsonObject* manifest, qint64 gaps, qint64 missedSamples, double missingS, double longestS,
+                int repeats, double repeatLostS) {
+    manifest->insert(QStringLiteral("gaps"),
+                     QJsonObject{{"count", static_cast<double>(gaps)},
+                                 {"missed_samples", static_cast<double>(missedSamples)},
+                                 {"missing_s", missingS},
+                                 {"longest_s", longestS},
+                                 {"repeats", repeats},
+                                 {"repeat_lost_s", repeatLostS}});
+}
+
 void recordEnd(QJsonObject* manifest, stream::RunState state, const QString& message, qint64 samplesWritten) {
     manifest->insert(QStringLiteral("state"), stream::runStateName(state));
     manifest->insert(QStringLiteral("end_time"), isoNow());

@@ -34,6 +34,10 @@ void recordIdentity(QJsonObject* manifest, const QString& device, const io::Devi
 // they produced a heading.
 QJsonArray resultsPerMethod(const std::vector<Sample>& samples, const analysis::AnalysisOptions& options);
 
+// session.json "gaps": what the holes in the gyro stream cost the run (Sequencer::GapStats).
+void recordGaps(QJsonObject* manifest, qint64 gaps, qint64 missedSamples, double missingS, double longestS,
+                int repeats, double repeatLostS);
+
 // The end of a run: its state, end time, message (when any) and the number of samples written.
 void recordEnd(QJsonObject* manifest, stream::RunState state, const QString& message, qint64 samplesWritten);
 

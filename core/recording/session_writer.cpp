@@ -169,6 +169,12 @@ struct SessionWriter::Impl {
                 setError(error);
             }
         }
+        // "samples" counts the rows of samples.csv exactly: those written above and before (a caller's
+        // count would miss what was still queued).
+        if (session) {
+            std::lock_guard<std::mutex> lock(mutex);
+            session->insert(QStringLiteral("samples"), static_cast<double>(stats.samples));
+        }
         if (session && !saveJson(QDir(dir).filePath(QLatin1String(kSessionJson)), *session, &error))
             setError(error);
     }
