@@ -121,6 +121,60 @@ void compareWithAnalyze(const QJsonObject& run, const QString& sessionDir) {
 class TestRun : public QObject {
     Q_OBJECT
 private slots:
+    // A lossy link is data, not a failure (issue #14): 1 % of the lines lost or corrupt, or a rate change
+    // mid-run, and the run still finishes in about the clean time with a heading within 4 sigma of the truth;
+    // session.json counts the gaps and exactly the rows of samples.csv.
+    void lossyLinkFinishesWithTheHeading_data() {
+        QTest::addColumn<QString>("fault");
+        QTest::addColumn<bool>("gaps");
+        QTest::newRow("drop") << "gyro-drop-lines=0.01" << true;
+        QTest::newRow("corrupt") << "gyro-corrupt-lines=0.01" << true;
+        QTest::newRow("rate") << "gyro-rate-hz-at=100,hz=50" << false;
+    }
+    void lossyLinkFinishesWithTheHeading() {
+        QFETCH(QString, fault);
+        QFETCH(bool, gaps);
+        QTemporaryDir tmp;
+        const QString plan = writePlan(tmp, "p.json", fourPositions(120.0, 5.0));
+        const QString dir = tmp.filePath("s");
+        const double truth = 40.0;
+        const Result r = cli({"run", "--plan", plan, "--sim", "--accel", "400", "--sim-sensor", "adis16495",
+                              "--sim-heading", QString::number(truth), "--latitude", "29.5", "--sim-fault",
+                              fault, "--session-dir", dir, "--json", "--quiet"});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        const QJsonObject res = json(r.out);
+        const double sigma = res.value("sigma_deg").toDouble();
+        QVERIFY(sigma > 0.0);
+        QVERIFY2(std::fabs(angleError(res.value("heading_deg").toDouble(), truth)) <= 4.0 * sigma,
+                 r.out.constData());
+        QFile sj(QDir(dir).filePath("session.json"));
+        QVERIFY(sj.open(QIODevice::ReadOnly));
+        const QJsonObject session = QJsonDocument::fromJson(sj.readAll()).object();
+        const QJsonObject g = session.value("gaps").toObject();
+        QCOMPARE(g.value("repeats").toInt(-1), 0);
+        if (gaps) {
+            QVERIFY(g.value("count").toDouble() > 50); // 500 s at 100 Hz, 1 %: about 500
+            QVERIFY(hasEvent(events(dir), "fault", "gyro data gap of"));
+        } else {
+            QCOMPARE(g.value("count").toDouble(), 0.0);
+            QVERIFY(hasEvent(events(dir), "info", "the output rate changed"));
+        }
+        // Rows of samples.csv, exactly as session.json says; the last one within 3x the plan's gyro time.
+        QFile csv(QDir(dir).filePath("samples.csv"));
+        QVERIFY(csv.open(QIODevice::ReadOnly));
+        qint64 rows = -1; // the header
+        QByteArray last;
+        while (!csv.atEnd()) {
+            const QByteArray line = csv.readLine();
+            if (!line.startsWith('#')) {
+                ++rows;
+                last = line;
+            }
+        }
+        QCOMPARE(static_cast<qint64>(session.value("samples").toDouble()), rows);
+        QVERIFY2(last.split(',').first().toDouble() < 3.0 * 4 * 125.0, last.constData());
+    }
+
     // The paper's 36 positions, short dwells: run's result == analyze(session) exactly, heading within its
     // 95 % interval of the simulated truth.
     void thirtySixPositionsRunEqualsAnalyze() {

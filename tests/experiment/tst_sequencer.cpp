@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <map>
+#include <random>
 
 using namespace northseek;
 using namespace northseek::experiment;
@@ -226,6 +227,112 @@ private slots:
         const auto n = rec.dwellCount();
         QCOMPARE(n.at(0), 300L);
         QVERIFY(n.at(1) > 300 + 90 && n.at(1) < 300 + 200);
+    }
+
+    // A lossy link (1 % of the samples lost, fixed seed): every hole is an event and counted, no position is
+    // repeated, and each dwell keeps its full length on the gyro clock with the samples that arrived.
+    void lostSamplesAreGapsNotRepeats() {
+        Sequencer seq(positionsPlan({0, 90, 180, 270}, 10.0, 0.5));
+        Recorder rec(seq);
+        ModelBenchOptions o = benchOptions();
+        o.batchSamples = 1; // the tick decides per sample
+        ModelBench bench(o);
+        std::mt19937_64 rng(7);
+        std::bernoulli_distribution lose(0.01);
+        long dropped = 0;
+        QCOMPARE(bench.run(seq,
+                           [&](double) {
+                               const bool drop = seq.state() == State::Dwelling && lose(rng);
+                               dropped += drop;
+                               return !drop;
+                           }),
+                 State::Done);
+        QVERIFY(dropped > 20); // the draw really lost samples (40 s at 100 Hz, 1 %)
+        const Sequencer::GapStats& g = seq.gapStats();
+        QCOMPARE(g.repeats, 0);
+        // Two losses in a row are one hole of 2 samples; a hole is counted once, its samples exactly.
+        QCOMPARE(g.missedSamples, static_cast<qint64>(dropped));
+        QVERIFY(g.gaps <= dropped && g.gaps >= dropped * 9 / 10);
+        QVERIFY(std::fabs(g.missingS - 0.01 * static_cast<double>(dropped)) <
+                1e-6 * static_cast<double>(dropped));
+        long faults = 0;
+        for (const Event& e : rec.events)
+            faults += e.kind == stream::EventKind::Fault && e.message.startsWith("gyro data gap of 0.0");
+        QCOMPARE(faults, static_cast<long>(g.gaps));
+        QVERIFY(!rec.hasEvent("recovery", "repeating position"));
+        // Each dwell spans its 10 s on the gyro clock; its sample count is the full 1000 less its losses.
+        const auto n = rec.dwellCount();
+        long total = 0;
+        for (int k = 0; k < 4; ++k) {
+            QVERIFY2(n.at(k) > 1000 - 40 && n.at(k) <= 1000, qPrintable(QString::number(n.at(k))));
+            total += n.at(k);
+            double t0 = 1e300, t1 = -1e300;
+            for (const Sample& x : rec.samples)
+                if (x.phase == Phase::Dwell && x.position == k) {
+                    t0 = std::min(t0, x.t_s);
+                    t1 = std::max(t1, x.t_s);
+                }
+            QVERIFY2(t1 - t0 > 9.97 && t1 - t0 < 10.02, qPrintable(QString::number(t1 - t0, 'g', 10)));
+        }
+        QCOMPARE(total, 4000L - dropped);
+    }
+
+    // A hole short against the dwell (0.25 s of a 3 s dwell, under the 10 % limit) is recorded; the dwell
+    // goes on. With the limit lowered below it, the same hole repeats the position.
+    void shortGapKeepsTheDwellLongGapRepeats() {
+        for (const double fraction : {0.10, 0.05}) {
+            Sequencer::Options so;
+            so.gapRepeatFraction = fraction;
+            Sequencer seq(positionsPlan({0, 180}, 3.0, 0.2), so);
+            Recorder rec(seq);
+            ModelBench bench(benchOptions());
+            double gapAt = -1;
+            QCOMPARE(bench.run(seq,
+                               [&](double t) {
+                                   if (gapAt < 0 && seq.state() == State::Dwelling &&
+                                       seq.currentPosition() == 1 && seq.dataSamples().size() > 300 + 100)
+                                       gapAt = t;
+                                   return !(gapAt >= 0 && t < gapAt + 0.2); // one batch of 20 samples
+                               }),
+                     State::Done);
+            QCOMPARE(seq.gapStats().gaps, qint64(1));
+            QCOMPARE(seq.gapStats().missedSamples, qint64(20));
+            QVERIFY(rec.hasEvent("fault", "gyro data gap of 0.210 s"));
+            const auto n = rec.dwellCount();
+            if (fraction > 0.07) {
+                QCOMPARE(seq.gapStats().repeats, 0);
+                QCOMPARE(n.at(1), 300L - 20);
+            } else {
+                QCOMPARE(seq.gapStats().repeats, 1);
+                QVERIFY(rec.hasEvent("recovery", "repeating position 2/2 (repeat 1 of at most 3)"));
+                QVERIFY(n.at(1) > 300 + 80);
+            }
+        }
+    }
+
+    // A link that keeps losing long stretches: the position is repeated at most maxGapRepeats times, then
+    // the run fails and says why (instead of repeating for ever).
+    void endlessGapsFailAfterTheRepeats() {
+        Sequencer seq(positionsPlan({0, 180}, 3.0, 0.2));
+        Recorder rec(seq);
+        ModelBench bench(benchOptions());
+        double dwellStart = -1;
+        const State end = bench.run(seq, [&](double t) {
+            if (seq.state() != State::Dwelling) {
+                dwellStart = -1;
+                return true;
+            }
+            if (dwellStart < 0)
+                dwellStart = t;
+            return !(t > dwellStart + 0.5 && t < dwellStart + 1.5); // 1 s of every dwell lost
+        });
+        QCOMPARE(end, State::Failed);
+        QCOMPARE(seq.gapStats().repeats, 3);
+        QVERIFY2(seq.finishMessage().startsWith("gyro data gaps: position 1/2 lost 1.0"),
+                 qPrintable(seq.finishMessage()));
+        QVERIFY(seq.finishMessage().contains("after 3 repeat(s)"));
+        QVERIFY(rec.hasEvent("error", "gyro data gaps"));
+        QVERIFY(bench.timeS() < 60.0);
     }
 
     void operatorPauseAndResume() {
