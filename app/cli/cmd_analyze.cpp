@@ -212,9 +212,6 @@ int runAnalyze(const QStringList& args) {
         }
         return Ok;
     }
-    if (!result.best())
-        return fail(command, QStringLiteral("%1: %2").arg(file, QString::fromStdString(result.first().error)),
-                    BadInput);
     QJsonArray arr;
     QString text;
     for (const HeadingEstimate& e : result.estimates) {
@@ -230,6 +227,12 @@ int runAnalyze(const QStringList& args) {
     } else {
         printOut(noiseLine + text);
     }
+    // Every method is listed with its reason either way; without any heading the exit code says so too.
+    if (!result.best())
+        return fail(command,
+                    QStringLiteral("%1: no method gives a heading (first: %2)")
+                        .arg(file, QString::fromStdString(result.first().error)),
+                    BadInput);
     return Ok;
 }
 

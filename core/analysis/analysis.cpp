@@ -50,14 +50,50 @@ struct Context {
     // Without a given noise model: the one the run's dwells imply (noiseFromDwells), for the methods that
     // cannot see correlated bias in their own residuals (two-, four-position, Kalman).
     std::optional<NoiseModel> inferred;
-    const std::optional<NoiseModel>& noise() const { return options.noise ? options.noise : inferred; }
+    // The given model, with a term raised to the run's own where the run is clearly noisier (checkedModel).
+    std::optional<NoiseModel> checked;
+    std::string checkNote;
+    const std::optional<NoiseModel>& noise() const { return options.noise ? checked : inferred; }
 };
+
+// A given noise model that is quieter than the run itself (another part, a warmer day, a vibrating bench)
+// makes every sigma too small, and the no-signal test with it. The two-, four-position and Kalman estimators
+// cannot see that in their own residuals, so their model is checked against the run's: the ARW against the
+// dwells' scatter (a median over thousands of samples: 20 % is far beyond its sampling error), the bias
+// instability against the level the fit's residuals need (a factor 2: that level is estimated from a few
+// dozen residuals). A term the run exceeds is raised to the run's value, and said.
+void checkModel(Context& c) {
+    c.checked = c.options.noise;
+    if (!c.options.noise || !c.inferred)
+        return;
+    NoiseModel& m = *c.checked;
+    const NoiseModel& run = *c.inferred;
+    std::string raised;
+    char buf[160];
+    if (run.arw_deg_per_sqrt_h > 1.2 * m.arw_deg_per_sqrt_h) {
+        std::snprintf(buf, sizeof buf, "ARW %.3g deg/sqrt h (model %.3g)", run.arw_deg_per_sqrt_h,
+                      m.arw_deg_per_sqrt_h);
+        raised += buf;
+        m.arw_deg_per_sqrt_h = run.arw_deg_per_sqrt_h;
+    }
+    if (run.bias_instability_deg_per_h > 2.0 * m.bias_instability_deg_per_h) {
+        std::snprintf(buf, sizeof buf, "%sbias instability %.3g deg/h (model %.3g)",
+                      raised.empty() ? "" : ", ", run.bias_instability_deg_per_h,
+                      m.bias_instability_deg_per_h);
+        raised += buf;
+        m.bias_instability_deg_per_h = run.bias_instability_deg_per_h;
+    }
+    if (!raised.empty())
+        c.checkNote = "this run is noisier than the given noise model: sigma uses the run's " + raised;
+}
 
 constexpr const char* kInferredBasis = "inferred noise model";
 
 // A method run on the inferred model says so: its sigma rests on the run's own scatter, not a sensor's Allan
 // characterisation.
 void markInferred(const Context& c, HeadingEstimate& e) {
+    if (!c.checkNote.empty())
+        e.diagnostics.push_back(c.checkNote);
     if (c.options.noise || !c.inferred)
         return;
     if (e.sigma_basis == "noise model")
@@ -85,8 +121,13 @@ HeadingEstimate fit(const Context& c) {
     fo.latitude_deg = c.options.latitude_deg;
     fo.drift = c.options.drift;
     fo.temperature_term = c.options.temperature_term;
-    fo.noise = c.options.noise;
-    return estimateFit(c.means, fo);
+    // The given model as checked against the run (never the inferred one: the fit reads its residuals
+    // itself).
+    fo.noise = c.options.noise ? c.checked : std::nullopt;
+    HeadingEstimate e = estimateFit(c.means, fo);
+    if (!c.checkNote.empty())
+        e.diagnostics.push_back(c.checkNote);
+    return e;
 }
 
 HeadingEstimate kalman(const Context& c) {
@@ -193,7 +234,7 @@ AnalysisResult analyze(const std::vector<Sample>& samples, const AnalysisOptions
         r.error = where;
         return r;
     }
-    Context c{samples, options, {}, false, std::nullopt};
+    Context c{samples, options, {}, false, std::nullopt, std::nullopt, {}};
     // A positions run is never a rotation (its moves add up to turns); a rotation is one whatever its
     // samples say; a bare log is a rotation when the table turned a revolution with no dwell in it.
     if (options.shape != RunShape::Continuous)
@@ -201,8 +242,9 @@ AnalysisResult analyze(const std::vector<Sample>& samples, const AnalysisOptions
     c.rotating = options.shape == RunShape::Continuous ||
                  (options.shape == RunShape::Unknown && c.means.empty() && isRotating(samples));
     r.rotating = c.rotating;
-    if (!options.noise && !c.rotating)
+    if (!c.rotating)
         c.inferred = noiseFromDwells(c.means);
+    checkModel(c);
     if (options.method != Method::All) {
         HeadingEstimate e = run(c, options.method);
         r.estimates.push_back(std::move(e));

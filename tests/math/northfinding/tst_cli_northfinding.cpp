@@ -124,6 +124,33 @@ private slots:
         const double kf = m[3].toObject().value("heading_deg").toDouble();
         QVERIFY(std::fabs(headingError(kf, fit)) < 0.2 * m[0].toObject().value("sigma_deg").toDouble());
     }
+    // A run whose table column claims 36 positions but whose gyro never turned (white noise on a constant):
+    // a single method exits 3 with the reason; --method all lists every method with its reason and exits 3
+    // because none gives a heading.
+    void analyzeNoSignal() {
+        const double sigma = units::degPerSqrtHToDegPerSqrtS(0.45) * std::sqrt(10.0);
+        noise::Random rng(5);
+        auto rate = [&](double, double) { return 0.012 + sigma * rng.gaussian(); };
+        writeLog(path("nosignal.csv"), stepPlanSamples(sweepAngles(36, 1), 5.0, 95.0, 10.0, rate),
+                 "# latitude_deg: 29.5\n");
+        for (const char* m : {"fit", "four-position", "kalman"}) {
+            const Result r = cli({"analyze", path("nosignal.csv"), "--method", m});
+            QVERIFY2(r.code == 3, m);
+            QVERIFY2(oneLine(r.err) && r.err.contains("no Earth-rate signal"), r.err.constData());
+        }
+        const Result two = cli({"analyze", path("nosignal.csv"), "--method", "two-position"});
+        QCOMPARE(two.code, 3);
+        QVERIFY2(two.err.contains("show no Earth-rate modulation"), two.err.constData());
+        const Result all = cli({"analyze", path("nosignal.csv"), "--method", "all", "--json"});
+        QCOMPARE(all.code, 3);
+        QVERIFY2(oneLine(all.err) && all.err.contains("no method gives a heading"), all.err.constData());
+        const QJsonArray m = QJsonDocument::fromJson(all.out).object().value("methods").toArray();
+        QCOMPARE(m.size(), 4);
+        for (const auto& v : m) {
+            QVERIFY(!v.toObject().value("valid").toBool());
+            QVERIFY(!v.toObject().value("error").toString().isEmpty());
+        }
+    }
     void analyzeTextAndLatitudeOption() {
         Result r = cli({"analyze", path("nolat.csv")});
         QCOMPARE(r.code, 3);
