@@ -249,12 +249,15 @@ private:
 
     // Runs the short four-position plan in `w`, shown, to its end ("done"); on success keeps the session it
     // recorded for the tests that read one back. Failures are reported in the calling test.
+    // 120 s dwells: the simulated gyro's Earth-rate amplitude is then about 7 sigma, far above the d = 3.03
+    // below which analyze() reports no signal (with 40 s dwells it was about 4 sigma: one run in ten had no
+    // heading).
     void runShortPlan(MainWindow& w) {
         const QString planFile = work_.filePath(QStringLiteral("short.json"));
         QFile f(planFile);
         QVERIFY(f.open(QIODevice::WriteOnly));
         f.write(R"({"name": "Short four-position", "scheme": "positions", "positions_deg": [0, 90, 180, 270],
-                    "dwell_s": 40, "settle_s": 2, "sweeps": 1, "order": "forward"})");
+                    "dwell_s": 120, "settle_s": 2, "sweeps": 1, "order": "forward"})");
         f.close();
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
