@@ -461,6 +461,90 @@ Nordsuche mit einem MEMS-Gyroskop auf einem Drehtisch.</translation>
         <source>done (replay)</source>
         <translation>fertig (Wiedergabe)</translation>
     </message>
+    <message>
+        <source>Notes saved in the session.</source>
+        <translation>Notizen in der Sitzung gespeichert.</translation>
+    </message>
+    <message>
+        <source>Notes not saved: %1</source>
+        <translation>Notizen nicht gespeichert: %1</translation>
+    </message>
+    <message>
+        <source>⚠ Affects the result: %1</source>
+        <translation>⚠ Beeinflusst das Ergebnis: %1</translation>
+    </message>
+    <message>
+        <source>see the warning above the rate plot</source>
+        <translation>siehe Warnung über dem Drehratenplot</translation>
+    </message>
+    <message>
+        <source>The notes could not be saved (%1). Quit and lose them?</source>
+        <translation>Die Notizen konnten nicht gespeichert werden (%1). Beenden und sie verwerfen?</translation>
+    </message>
+    <message>
+        <source>&amp;Reset layout</source>
+        <translation>Anordnung &amp;zurücksetzen</translation>
+    </message>
+    <message>
+        <source>Every panel back in its place, the window fitted to the screen</source>
+        <translation>Alle Bereiche an ihren Platz, das Fenster passend zum Bildschirm</translation>
+    </message>
+    <message>
+        <source>no session is open to keep them</source>
+        <translation>keine Sitzung geöffnet, die sie aufnehmen könnte</translation>
+    </message>
+    <message>
+        <source>cannot read %1</source>
+        <translation>%1 ist nicht lesbar</translation>
+    </message>
+    <message>
+        <source>%1 is not a session file</source>
+        <translation>%1 ist keine Sitzungsdatei</translation>
+    </message>
+    <message>
+        <source>cannot write %1</source>
+        <translation>%1 kann nicht geschrieben werden</translation>
+    </message>
+    <message>
+        <source>state</source>
+        <comment>event kind</comment>
+        <translation>Zustand</translation>
+    </message>
+    <message>
+        <source>move</source>
+        <comment>event kind</comment>
+        <translation>Bewegung</translation>
+    </message>
+    <message>
+        <source>position</source>
+        <comment>event kind</comment>
+        <translation>Position</translation>
+    </message>
+    <message>
+        <source>fault</source>
+        <comment>event kind</comment>
+        <translation>Störung</translation>
+    </message>
+    <message>
+        <source>recovery</source>
+        <comment>event kind</comment>
+        <translation>Wiederherstellung</translation>
+    </message>
+    <message>
+        <source>estimate</source>
+        <comment>event kind</comment>
+        <translation>Schätzung</translation>
+    </message>
+    <message>
+        <source>info</source>
+        <comment>event kind</comment>
+        <translation>Info</translation>
+    </message>
+    <message>
+        <source>error</source>
+        <comment>event kind</comment>
+        <translation>Fehler</translation>
+    </message>
 </context>
 <context>
     <name>QObject</name>
@@ -760,6 +844,34 @@ Nordsuche mit einem MEMS-Gyroskop auf einem Drehtisch.</translation>
         <source>no data</source>
         <translation>keine Daten</translation>
     </message>
+    <message>
+        <source>Recorded with</source>
+        <translation>Aufgezeichnet mit</translation>
+    </message>
+    <message>
+        <source>Simulated bench: true heading %1°, seed %2, speed-up %3×</source>
+        <translation>Simulierter Prüfstand: wahrer Kurs %1°, Startwert %2, Beschleunigung %3×</translation>
+    </message>
+    <message>
+        <source>Gyro noise model: %1</source>
+        <translation>Rauschmodell des Gyros: %1</translation>
+    </message>
+    <message>
+        <source>%1: %2 (protocol %3, port %4)</source>
+        <translation>%1: %2 (Protokoll %3, Anschluss %4)</translation>
+    </message>
+    <message>
+        <source>not identified</source>
+        <translation>nicht identifiziert</translation>
+    </message>
+    <message>
+        <source>recorded</source>
+        <translation>aufgezeichnet</translation>
+    </message>
+    <message>
+        <source>Simulated model (no serial bench): true heading %1°, seed %2</source>
+        <translation>Simuliertes Modell (ohne seriellen Prüfstand): wahrer Kurs %1°, Startwert %2</translation>
+    </message>
 </context>
 <context>
     <name>northseek::widgets::HeadingConvergencePlot</name>
@@ -965,6 +1077,18 @@ Nordsuche mit einem MEMS-Gyroskop auf einem Drehtisch.</translation>
     <message>
         <source>Sensor %1, %2: σ ≈ %3° after %4 (h:mm:ss); %5° needs %6.</source>
         <translation>Sensor %1, %2: σ ≈ %3° nach %4 (h:mm:ss); %5° braucht %6.</translation>
+    </message>
+    <message>
+        <source>closed form</source>
+        <translation>geschlossene Form</translation>
+    </message>
+    <message>
+        <source>covariance model</source>
+        <translation>Kovarianzmodell</translation>
+    </message>
+    <message>
+        <source>Sensor %1, %2: σ ≈ %3° after %4 (h:mm:ss); this plan never reaches %5°.</source>
+        <translation>Sensor %1, %2: σ ≈ %3° nach %4 (h:mm:ss); dieser Plan erreicht %5° nie.</translation>
     </message>
 </context>
 <context>

@@ -461,6 +461,90 @@ North finding with a MEMS gyroscope on a turntable.</source>
         <source>done (replay)</source>
         <translation>完成（回放）</translation>
     </message>
+    <message>
+        <source>Notes saved in the session.</source>
+        <translation>备注已保存到会话中。</translation>
+    </message>
+    <message>
+        <source>Notes not saved: %1</source>
+        <translation>备注未保存：%1</translation>
+    </message>
+    <message>
+        <source>⚠ Affects the result: %1</source>
+        <translation>⚠ 影响结果：%1</translation>
+    </message>
+    <message>
+        <source>see the warning above the rate plot</source>
+        <translation>见角速率图上方的警告</translation>
+    </message>
+    <message>
+        <source>The notes could not be saved (%1). Quit and lose them?</source>
+        <translation>无法保存备注（%1）。退出并丢弃备注？</translation>
+    </message>
+    <message>
+        <source>&amp;Reset layout</source>
+        <translation>重置布局(&amp;R)</translation>
+    </message>
+    <message>
+        <source>Every panel back in its place, the window fitted to the screen</source>
+        <translation>所有面板回到原位，窗口适应屏幕</translation>
+    </message>
+    <message>
+        <source>no session is open to keep them</source>
+        <translation>没有打开的会话可以保存它们</translation>
+    </message>
+    <message>
+        <source>cannot read %1</source>
+        <translation>无法读取 %1</translation>
+    </message>
+    <message>
+        <source>%1 is not a session file</source>
+        <translation>%1 不是会话文件</translation>
+    </message>
+    <message>
+        <source>cannot write %1</source>
+        <translation>无法写入 %1</translation>
+    </message>
+    <message>
+        <source>state</source>
+        <comment>event kind</comment>
+        <translation>状态</translation>
+    </message>
+    <message>
+        <source>move</source>
+        <comment>event kind</comment>
+        <translation>移动</translation>
+    </message>
+    <message>
+        <source>position</source>
+        <comment>event kind</comment>
+        <translation>位置</translation>
+    </message>
+    <message>
+        <source>fault</source>
+        <comment>event kind</comment>
+        <translation>故障</translation>
+    </message>
+    <message>
+        <source>recovery</source>
+        <comment>event kind</comment>
+        <translation>恢复</translation>
+    </message>
+    <message>
+        <source>estimate</source>
+        <comment>event kind</comment>
+        <translation>估计</translation>
+    </message>
+    <message>
+        <source>info</source>
+        <comment>event kind</comment>
+        <translation>信息</translation>
+    </message>
+    <message>
+        <source>error</source>
+        <comment>event kind</comment>
+        <translation>错误</translation>
+    </message>
 </context>
 <context>
     <name>QObject</name>
@@ -760,6 +844,34 @@ North finding with a MEMS gyroscope on a turntable.</source>
         <source>no data</source>
         <translation>无数据</translation>
     </message>
+    <message>
+        <source>Recorded with</source>
+        <translation>记录所用设备</translation>
+    </message>
+    <message>
+        <source>Simulated bench: true heading %1°, seed %2, speed-up %3×</source>
+        <translation>模拟台架：真实航向 %1°，种子 %2，加速 %3×</translation>
+    </message>
+    <message>
+        <source>Gyro noise model: %1</source>
+        <translation>陀螺噪声模型：%1</translation>
+    </message>
+    <message>
+        <source>%1: %2 (protocol %3, port %4)</source>
+        <translation>%1：%2（协议 %3，端口 %4）</translation>
+    </message>
+    <message>
+        <source>not identified</source>
+        <translation>未识别</translation>
+    </message>
+    <message>
+        <source>recorded</source>
+        <translation>已记录</translation>
+    </message>
+    <message>
+        <source>Simulated model (no serial bench): true heading %1°, seed %2</source>
+        <translation>模拟模型（无串口台架）：真实航向 %1°，种子 %2</translation>
+    </message>
 </context>
 <context>
     <name>northseek::widgets::HeadingConvergencePlot</name>
@@ -965,6 +1077,18 @@ North finding with a MEMS gyroscope on a turntable.</source>
     <message>
         <source>Sensor %1, %2: σ ≈ %3° after %4 (h:mm:ss); %5° needs %6.</source>
         <translation>传感器 %1，%2：%4（h:mm:ss）后 σ ≈ %3°；达到 %5° 需要 %6。</translation>
+    </message>
+    <message>
+        <source>closed form</source>
+        <translation>闭式解</translation>
+    </message>
+    <message>
+        <source>covariance model</source>
+        <translation>协方差模型</translation>
+    </message>
+    <message>
+        <source>Sensor %1, %2: σ ≈ %3° after %4 (h:mm:ss); this plan never reaches %5°.</source>
+        <translation>传感器 %1，%2：%4 (h:mm:ss) 后 σ ≈ %3°；此计划永远达不到 %5°。</translation>
     </message>
 </context>
 <context>

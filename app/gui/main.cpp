@@ -100,6 +100,9 @@ int main(int argc, char** argv) {
                                                : settings.value(QStringLiteral("ui/language")).toString();
     QTranslator translator;
     const QLocale locale = lang.isEmpty() ? QLocale::system() : QLocale(lang);
+    // Readouts and inputs show numbers the UI language's way ("Kurs 41,2°"); files and frames stay C
+    // (useCNumericLocale, QString::number).
+    QLocale::setDefault(locale);
     if (translator.load(locale, QStringLiteral("northseek"), QStringLiteral("_"), QStringLiteral(":/i18n")))
         QApplication::installTranslator(&translator);
     QTranslator qtTranslator;

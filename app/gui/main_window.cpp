@@ -14,16 +14,21 @@
 #include <QCheckBox>
 #include <QCloseEvent>
 #include <QDockWidget>
+#include <QGuiApplication>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
 #include <QMessageBox>
 #include <QPlainTextEdit>
+#include <QScreen>
 #include <QScrollArea>
 #include <QSettings>
 #include <QStatusBar>
+#include <QTimer>
 #include <QTreeWidget>
 #include <QVBoxLayout>
+
+#include <algorithm>
 
 using namespace northseek;
 
@@ -44,7 +49,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), live_(new live::L
     buildUi();
     buildMenus();
     bindLiveView();
-    resize(1560, 960);
+    defaultState_ = saveState();
+    fitToScreen();
+    applyDefaultDockSizes();
     loadSettings();
     restoreLayout();
     updatePrediction();
@@ -93,9 +100,15 @@ void MainWindow::buildUi() {
     });
     toggles->addWidget(showAll);
     toggles->addStretch(1);
-    auto* hint = new QLabel(tr("Wheel: zoom time · drag: pan · double-click: all"), centre);
-    hint->setEnabled(false);
-    toggles->addWidget(hint);
+    // The mouse hint is the plot's tooltip: as a label it made the window too wide for a small screen.
+    rateTime_->setToolTip(tr("Wheel: zoom time · drag: pan · double-click: all"));
+    banner_ = new QLabel(centre);
+    banner_->setWordWrap(true);
+    banner_->setTextFormat(Qt::PlainText);
+    banner_->setStyleSheet(QStringLiteral("QLabel { background: #fff3cd; color: #5c4400; border: 1px solid "
+                                          "#e0b000; padding: 3px 6px; }"));
+    banner_->hide();
+    cl->addWidget(banner_);
     cl->addLayout(toggles);
     cl->addWidget(rateTime_, 1);
     setCentralWidget(centre);
@@ -133,6 +146,21 @@ void MainWindow::buildUi() {
     notes_ = new QPlainTextEdit(this);
     notes_->setPlaceholderText(tr("Operator notes: saved in the session (session.json) when the run ends."));
     notesDock_ = dock(this, tr("Notes"), QStringLiteral("notesDock"), notes_);
+    // Notes typed after a run (or into a replayed session) go into its session.json a moment after the
+    // last key; during a run they are written when it ends.
+    auto* notesTimer = new QTimer(this);
+    notesTimer->setSingleShot(true);
+    notesTimer->setInterval(1500);
+    connect(notes_, &QPlainTextEdit::textChanged, notesTimer, [notesTimer] { notesTimer->start(); });
+    connect(notesTimer, &QTimer::timeout, this, [this] {
+        if (!isRunning() && !sessionDir_.isEmpty() && hasUnsavedNotes()) {
+            QString err;
+            if (saveNotes(&err))
+                statusBar()->showMessage(tr("Notes saved in the session."), 4000);
+            else
+                statusBar()->showMessage(tr("Notes not saved: %1").arg(err), 8000);
+        }
+    });
 
     addDockWidget(Qt::LeftDockWidgetArea, planDock_);
     tabifyDockWidget(planDock_, devicesDock_);
@@ -144,10 +172,9 @@ void MainWindow::buildUi() {
     splitDockWidget(allanDock_, logDock_, Qt::Horizontal);
     tabifyDockWidget(logDock_, notesDock_);
     logDock_->raise();
-    resizeDocks({planDock_, compassDock_}, {390, 400}, Qt::Horizontal);
-    resizeDocks({compassDock_, convergenceDock_}, {300, 420}, Qt::Vertical);
-    resizeDocks({angleDock_}, {330}, Qt::Vertical);
-    resizeDocks({angleDock_, allanDock_, logDock_}, {420, 420, 300}, Qt::Horizontal);
+    // The right column (heading, convergence) runs the full height: on a small screen the heading is what
+    // must stay in view.
+    setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
 
     // Status bar: state, position k/N, elapsed/remaining, sample rate, dropped frames.
     stateLabel_ = new QLabel(this);
@@ -166,6 +193,64 @@ void MainWindow::buildUi() {
         updatePrediction();
         updateActions();
     });
+}
+
+void MainWindow::fitToScreen() {
+    // The preferred size, but never larger than the screen's available area (a 1024x600 panel, scale 2):
+    // a window larger than its screen hides the heading and the status bar.
+    const QScreen* sc = screen() ? screen() : QGuiApplication::primaryScreen();
+    const QRect avail = sc ? sc->availableGeometry() : QRect(0, 0, 1560, 960);
+    QSize want(1560, 960);
+    // Window-manager frames are not known before the first show: leave room for a title bar.
+    const QSize room(avail.width(), std::max(200, avail.height() - (avail.height() < 960 ? 0 : 40)));
+    want = want.boundedTo(room).expandedTo(minimumSizeHint().boundedTo(room));
+    resize(want);
+    const QRect g(pos(), want);
+    if (!avail.contains(g))
+        move(avail.topLeft());
+}
+
+void MainWindow::applyDefaultDockSizes() {
+    // Designed for 1560x960; scaled to the window so that the centre plot keeps about half of it.
+    const double fx = std::min(1.0, width() / 1560.0), fy = std::min(1.0, height() / 960.0);
+    auto sx = [fx](int v) { return static_cast<int>(v * fx); };
+    auto sy = [fy](int v) { return static_cast<int>(v * fy); };
+    resizeDocks({planDock_, compassDock_}, {sx(390), sx(400)}, Qt::Horizontal);
+    resizeDocks({compassDock_, convergenceDock_}, {sy(300), sy(420)}, Qt::Vertical);
+    if (width() < kCompactWidth || height() < kCompactHeight) {
+        // A small screen: three plots side by side would each be too small to read, so the bottom row is
+        // one set of tabs (rate vs angle, Allan, log, notes) with the whole width.
+        tabifyDockWidget(angleDock_, allanDock_);
+        tabifyDockWidget(allanDock_, logDock_);
+        tabifyDockWidget(logDock_, notesDock_);
+        (live_->isStaticPlan() ? allanDock_ : angleDock_)->raise();
+        resizeDocks({angleDock_}, {sy(400)}, Qt::Vertical);
+        return;
+    }
+    resizeDocks({angleDock_}, {sy(330)}, Qt::Vertical);
+    resizeDocks({angleDock_, allanDock_, logDock_}, {sx(420), sx(420), sx(300)}, Qt::Horizontal);
+}
+
+void MainWindow::resetLayout() {
+    restoreState(defaultState_);
+    for (QDockWidget* d : findChildren<QDockWidget*>())
+        if (d->isFloating())
+            d->setFloating(false);
+    setWindowState(windowState() & ~(Qt::WindowMaximized | Qt::WindowFullScreen));
+    fitToScreen();
+    applyDefaultDockSizes();
+    fitToScreen(); // again: the small-screen tabs make the window's minimum smaller
+    if (live_->isStaticPlan())
+        showAllanView();
+}
+
+void MainWindow::showWarning(const QString& text) {
+    warning_ = text;
+    banner_->setText(text.isEmpty() ? QString() : tr("⚠ Affects the result: %1").arg(text));
+    banner_->setToolTip(text);
+    banner_->setVisible(!text.isEmpty());
+    compass_->setCaveat(text.isEmpty() ? QString() : tr("see the warning above the rate plot"));
+    compass_->setToolTip(text);
 }
 
 void MainWindow::showAllanView() {
@@ -205,6 +290,18 @@ void MainWindow::closeEvent(QCloseEvent* event) {
         event->ignore();
         return;
     }
+    if (!isRunning() && hasUnsavedNotes()) {
+        QString err;
+        if (!saveNotes(&err)) {
+            const auto answer = QMessageBox::question(
+                this, tr("Quit"), tr("The notes could not be saved (%1). Quit and lose them?").arg(err),
+                QMessageBox::Yes | QMessageBox::No, QMessageBox::No);
+            if (answer != QMessageBox::Yes) {
+                event->ignore();
+                return;
+            }
+        }
+    }
     if (isRunning())
         experiment_->abort(tr("window closed"));
     saveSettings();
@@ -216,6 +313,10 @@ void MainWindow::restoreLayout() {
     QSettings s;
     restoreGeometry(s.value(QStringLiteral("window/geometry")).toByteArray());
     restoreState(s.value(QStringLiteral("window/state")).toByteArray());
+    // A layout remembered on a larger screen (or at another scale) must still fit this one.
+    const QScreen* sc = screen();
+    if (sc && !sc->availableGeometry().contains(frameGeometry()))
+        fitToScreen();
 }
 
 void MainWindow::saveLayout() {

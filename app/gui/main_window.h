@@ -13,6 +13,7 @@
 #include "core/math/noise_model.h"
 #include "core/stream/heading_estimate.h"
 
+#include <QJsonObject>
 #include <QMainWindow>
 
 #include <memory>
@@ -42,6 +43,9 @@ class RateTimePlot;
 class MainWindow : public QMainWindow {
     Q_OBJECT
 public:
+    // Below this window size the default layout puts the bottom plots into one set of tabs.
+    static constexpr int kCompactWidth = 1280, kCompactHeight = 800;
+
     explicit MainWindow(QWidget* parent = nullptr);
     ~MainWindow() override;
 
@@ -80,6 +84,17 @@ public:
     void saveSettings();
     void loadSettings();
 
+    // The dock layout the window starts with, scaled to the screen it is on (View > Reset layout).
+    void resetLayout();
+    // The warning that changes the result, as the banner and the heading caveat show it ("" when none).
+    QString resultWarning() const { return warning_; }
+    // Notes typed since they were last written into the session's session.json.
+    bool hasUnsavedNotes() const;
+    // Writes the notes into session.json now; false (and *error) when there is no session or it fails.
+    bool saveNotes(QString* error = nullptr);
+    // The event kind as the log shows it, in the UI language (events.csv keeps the English name).
+    static QString eventKindDisplayName(northseek::stream::EventKind kind);
+
 signals:
     void runFinished(const QString& state, const QString& message);
 
@@ -104,6 +119,10 @@ private:
     void logInfo(northseek::stream::EventKind kind, const QString& message);
     void restoreLayout();
     void saveLayout();
+    void fitToScreen();                                  // no larger than the available screen, and on it
+    void applyDefaultDockSizes();                        // the default split, scaled to the window's size
+    void showWarning(const QString& text);               // banner + heading caveat; "" hides them
+    void showSessionDevices(const QJsonObject& session); // the Devices panel of a replayed session
 
     // Drawing what LiveView derived (main_window_view.cpp).
     void showEstimate(const northseek::HeadingEstimate& e);
@@ -128,6 +147,10 @@ private:
     QAction *startAct_ = nullptr, *pauseAct_ = nullptr, *resumeAct_ = nullptr, *abortAct_ = nullptr,
             *exportAct_ = nullptr;
     QMenu* recentMenu_ = nullptr;
+    QLabel* banner_ = nullptr; // a warning that changes the result, above the rate plot
+    QString warning_;
+    QString savedNotes_; // what session.json holds, to tell typed notes from saved ones
+    QByteArray defaultState_;
     QMenu* analysisMenu_ = nullptr;
 
     std::unique_ptr<northseek::experiment::Experiment> experiment_;

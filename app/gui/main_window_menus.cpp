@@ -112,6 +112,8 @@ void MainWindow::buildMenus() {
         view->addAction(d->toggleViewAction());
     view->addSeparator();
     view->addAction(tr("Show the &Allan view"), this, [this] { showAllanView(); });
+    auto* reset = view->addAction(tr("&Reset layout"), this, [this] { resetLayout(); });
+    reset->setToolTip(tr("Every panel back in its place, the window fitted to the screen"));
 
     auto* settings = menuBar()->addMenu(tr("&Settings"));
     auto* theme = settings->addMenu(tr("&Theme"));

@@ -85,11 +85,14 @@ bool MainWindow::startRun(QString* error) {
     cfg.sensor = devices_->sensorName(); // recorded with its noise model, which then weighs the dwells
     saveSettings();
 
+    devices_->setSessionView(QJsonObject()); // today's settings again, editable
     resetViews(*plan, cfg.latitude_deg, std::nullopt, false);
     if (live_->isStaticPlan())
         showAllanView(); // a static run is for the Allan deviation: give it the room
-    else
+    else {
         angleDock_->show();
+        angleDock_->raise(); // in front when the bottom row is tabs (small screen)
+    }
     if (devices_->simulated())
         convergence_->setTrueHeading(cfg.sim.heading_deg);
 
@@ -118,7 +121,8 @@ bool MainWindow::startRun(QString* error) {
         return fail(err.isEmpty() ? tr("The run could not start.") : err);
     }
     sessionDir_ = x->sessionDir();
-    devicesDock_->raise(); // connection state, identities and frame counts matter while it runs
+    savedNotes_ = cfg.notes; // the session starts with them
+    devicesDock_->raise();   // connection state, identities and frame counts matter while it runs
     setWindowTitle(
         tr("NorthSeek — %1%2").arg(plan->name, cfg.simulated ? tr(" (simulated bench)") : QString()));
     logInfo(stream::EventKind::Info, tr("Recording into %1").arg(sessionDir_));
@@ -169,14 +173,18 @@ bool MainWindow::openSession(const QString& path, QString* error) {
     resetViews(replay_->plan(), replay_->latitudeDeg(), replay_->sensorNoise(), true);
     if (live_->isStaticPlan())
         showAllanView();
-    else
+    else {
         angleDock_->show();
+        angleDock_->raise(); // in front when the bottom row is tabs (small screen)
+    }
     sessionDir_ = QFileInfo(path).isDir() ? QFileInfo(path).absoluteFilePath() : QString();
     const QJsonObject sj = replay_->sessionJson();
     {
         const QSignalBlocker b(notes_);
         notes_->setPlainText(sj.value(QLatin1String("notes")).toString());
     }
+    savedNotes_ = notes_->toPlainText();
+    showSessionDevices(sj);
     xp::Replay* r = replay_.get();
     live_->attach(r);
     setWindowTitle(tr("NorthSeek — %1 (replay)").arg(QFileInfo(path).fileName()));
@@ -186,6 +194,12 @@ bool MainWindow::openSession(const QString& path, QString* error) {
     r->play(0.0);
     updateActions();
     return true;
+}
+
+void MainWindow::showSessionDevices(const QJsonObject& session) {
+    // What the session was recorded with, not today's settings: the panel shows the recorded devices
+    // read-only until a new run starts.
+    devices_->setSessionView(session);
 }
 
 void MainWindow::reanalyze(const QString& method) {
@@ -241,20 +255,38 @@ void MainWindow::exportReport() {
 }
 
 void MainWindow::saveNotesToSession() {
+    QString err;
+    if (hasUnsavedNotes() && !saveNotes(&err))
+        logInfo(stream::EventKind::Error, tr("Notes not saved: %1").arg(err));
+}
+
+bool MainWindow::hasUnsavedNotes() const {
+    return notes_->toPlainText() != savedNotes_;
+}
+
+bool MainWindow::saveNotes(QString* error) {
+    auto fail = [error](const QString& m) {
+        if (error)
+            *error = m;
+        return false;
+    };
     if (sessionDir_.isEmpty())
-        return;
+        return fail(tr("no session is open to keep them"));
     const QString path = QDir(sessionDir_).filePath(QStringLiteral("session.json"));
     QFile in(path);
     if (!in.open(QIODevice::ReadOnly))
-        return;
+        return fail(tr("cannot read %1").arg(path));
     QJsonObject o = QJsonDocument::fromJson(in.readAll()).object();
     in.close();
-    if (o.isEmpty() || o.value(QLatin1String("notes")).toString() == notes_->toPlainText())
-        return;
-    o.insert(QStringLiteral("notes"), notes_->toPlainText());
-    QSaveFile out(path); // atomic: a crash leaves the old file, never half of one
-    if (out.open(QIODevice::WriteOnly)) {
-        out.write(QJsonDocument(o).toJson());
-        out.commit();
+    if (o.isEmpty())
+        return fail(tr("%1 is not a session file").arg(path));
+    const QString text = notes_->toPlainText();
+    if (o.value(QLatin1String("notes")).toString() != text) {
+        o.insert(QStringLiteral("notes"), text);
+        QSaveFile out(path); // atomic: a crash leaves the old file, never half of one
+        if (!out.open(QIODevice::WriteOnly) || out.write(QJsonDocument(o).toJson()) < 0 || !out.commit())
+            return fail(tr("cannot write %1").arg(path));
     }
+    savedNotes_ = text;
+    return true;
 }

@@ -12,6 +12,7 @@
 #include "widgets/plots/rate_time_plot.h"
 
 #include <QLabel>
+#include <QLocale>
 #include <QStatusBar>
 #include <QTreeWidget>
 
@@ -42,8 +43,8 @@ void MainWindow::bindLiveView() {
                 rateAngle_->appendRawSamples(batch.constData(), n);
             });
     connect(live_, &LiveView::statsChanged, this, [this](const live::StreamStats& s) {
-        rateLabel_->setText(tr("%1 Hz").arg(s.hz, 0, 'f', 1));
-        droppedLabel_->setText(tr("dropped %1").arg(s.dropped));
+        rateLabel_->setText(tr("%1 Hz").arg(QLocale().toString(s.hz, 'f', 1)));
+        droppedLabel_->setText(tr("dropped %1").arg(QLocale().toString(s.dropped)));
         devices_->setStreamStats(s.hz, s.samples, s.dropped, s.gaps);
     });
     connect(live_, &LiveView::allanChanged, this,
@@ -76,6 +77,7 @@ void MainWindow::resetViews(const experiment::Plan& plan, double latitudeDeg,
     compass_->clear();
     devices_->resetStatus();
     log_->clear();
+    showWarning(QString());
     lastEstimate_ = HeadingEstimate{};
     live_->reset(plan, latitudeDeg, noise, replay);
     updatePrediction();
@@ -133,13 +135,15 @@ void MainWindow::onFinished(const QString& state, const QString& message) {
             addRecent(sessionDir_);
     }
     const HeadingEstimate& last = lastEstimate_; // the stream's final result, or a re-analysis of it
+    const QLocale l;
     const QString result =
-        last.valid
-            ? tr("heading %1° ± %2° (1σ)").arg(last.heading_deg, 0, 'f', 2).arg(last.sigma_deg, 0, 'f', 2)
-            : tr("no heading");
+        last.valid ? tr("heading %1° ± %2° (1σ)")
+                         .arg(l.toString(last.heading_deg, 'f', 2), l.toString(last.sigma_deg, 'f', 2))
+                   : tr("no heading");
     logInfo(state == QLatin1String("done") ? stream::EventKind::Info : stream::EventKind::Error,
             tr("Finished: %1 — %2%3")
-                .arg(state, result, message.isEmpty() ? QString() : QStringLiteral(" (%1)").arg(message)));
+                .arg(stateDisplayName(state), result,
+                     message.isEmpty() ? QString() : QStringLiteral(" (%1)").arg(message)));
     statusBar()->showMessage(tr("Finished: %1").arg(result), 15000);
     updateActions();
     emit runFinished(state, message);
@@ -164,14 +168,42 @@ void MainWindow::updatePrediction() {
 void MainWindow::logEvent(const stream::Event& e) {
     auto* item = new QTreeWidgetItem(log_);
     item->setText(0, std::isfinite(e.t_s) ? hms(e.t_s) : QStringLiteral("–"));
-    item->setText(1, stream::eventKindName(e.kind));
+    item->setText(1, eventKindDisplayName(e.kind));
+    // An event that changes the result: the sequencer says so with a leading "warning:" (events.csv keeps
+    // the row as it is); the operator sees it as a banner and as a caveat on the heading.
+    static const QLatin1String kWarning("warning:");
+    const bool warning = e.message.startsWith(kWarning, Qt::CaseInsensitive);
+    if (warning)
+        showWarning(e.message.mid(kWarning.size()).trimmed());
     item->setText(2, e.position >= 0 ? QString::number(e.position + 1) : QString());
     item->setText(3, e.message);
     item->setToolTip(3, e.message);
-    if (e.isProblem())
+    if (e.isProblem() || warning)
         for (int c = 0; c < 4; ++c)
-            item->setForeground(c, QColor(210, 50, 50));
+            item->setForeground(c, warning ? QColor(200, 120, 0) : QColor(210, 50, 50));
     log_->scrollToItem(item);
+}
+
+QString MainWindow::eventKindDisplayName(stream::EventKind kind) {
+    switch (kind) {
+    case stream::EventKind::State:
+        return tr("state", "event kind");
+    case stream::EventKind::Move:
+        return tr("move", "event kind");
+    case stream::EventKind::Position:
+        return tr("position", "event kind");
+    case stream::EventKind::Fault:
+        return tr("fault", "event kind");
+    case stream::EventKind::Recovery:
+        return tr("recovery", "event kind");
+    case stream::EventKind::Estimate:
+        return tr("estimate", "event kind");
+    case stream::EventKind::Info:
+        return tr("info", "event kind");
+    case stream::EventKind::Error:
+        return tr("error", "event kind");
+    }
+    return stream::eventKindName(kind);
 }
 
 void MainWindow::logInfo(stream::EventKind kind, const QString& message) {

@@ -5,3 +5,9 @@ target_compile_definitions(tst_app PRIVATE
     NORTHSEEK_GUI_EXE="$<TARGET_FILE:northseek>" NORTHSEEK_CLI_EXE="$<TARGET_FILE:northseek-cli>"
     NORTHSEEK_SIM_EXE="$<TARGET_FILE:northseek-sim>")
 add_dependencies(tst_app northseek northseek-cli northseek-sim)
+
+# The window on a small screen, in German, replaying a session, with warnings and notes (offscreen).
+northseek_add_qtest(tst_window SOURCES tst_window.cpp
+                    LIBS northseek_gui northseek_widgets northseek_core northseek_resources Qt6::Widgets)
+target_compile_definitions(tst_window PRIVATE NORTHSEEK_CLI_EXE="$<TARGET_FILE:northseek-cli>")
+add_dependencies(tst_window northseek-cli)

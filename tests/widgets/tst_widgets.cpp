@@ -8,6 +8,8 @@
 #include "widgets/plots/rate_time_plot.h"
 
 #include <QFile>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QPainter>
 #include <QPdfWriter>
 #include <QSettings>
@@ -447,6 +449,72 @@ private slots:
         QVERIFY(!dial.hasHeading());
         QVERIFY(dial.headingText().isEmpty());
         QVERIFY(!dial.grab().isNull());
+    }
+
+    // Readouts follow the UI locale: a German UI reads "41,2°", never "41.2°"; the caveat is drawn in the
+    // warning colour under the numbers.
+    void compassReadoutFollowsTheLocaleAndShowsACaveat() {
+        const QLocale before;
+        QLocale::setDefault(QLocale(QLocale::German, QLocale::Germany));
+        CompassDial dial;
+        HeadingEstimate e;
+        e.valid = true;
+        e.heading_deg = 41.23;
+        e.sigma_deg = 1.0;
+        e.ci95_low_deg = 39.27;
+        e.ci95_high_deg = 43.19;
+        dial.setEstimate(e);
+        const QString heading = dial.headingText(), sigma = dial.sigmaText(), interval = dial.intervalText();
+        QLocale::setDefault(before);
+        QCOMPARE(heading, QStringLiteral("Heading 41,2°"));
+        QCOMPARE(sigma, QStringLiteral("σ = 1,00° (1σ)"));
+        QCOMPARE(interval, QStringLiteral("95 %: 39,3° … 43,2°"));
+
+        QPalette pal;
+        pal.setColor(QPalette::Window, Qt::white);
+        pal.setColor(QPalette::Base, Qt::white);
+        pal.setColor(QPalette::WindowText, Qt::black);
+        dial.setPalette(pal);
+        auto render = [&] {
+            QImage img(300, 400, QImage::Format_ARGB32);
+            img.fill(Qt::white);
+            QPainter p(&img);
+            dial.renderTo(p, QRectF(0, 0, 300, 400));
+            return img;
+        };
+        const QColor warn(215, 120, 0);
+        QCOMPARE(countColour(render(), warn, 30), 0);
+        dial.setCaveat(QStringLiteral("bias of several degrees not in sigma"));
+        QCOMPARE(dial.caveat(), QStringLiteral("bias of several degrees not in sigma"));
+        const QImage withCaveat = render();
+        keep(withCaveat, "compass-caveat");
+        QVERIFY(countColour(withCaveat, warn, 30) > 30);
+        dial.setCaveat(QString());
+        QCOMPARE(countColour(render(), warn, 30), 0);
+    }
+
+    // A replayed session's devices, not today's settings: identities, protocols, ports, the bench.
+    void devicePanelShowsTheSessionsDevices() {
+        DevicePanel panel;
+        QVERIFY(panel.sessionDevicesText().isEmpty());
+        const QJsonObject session = QJsonDocument::fromJson(R"({
+            "devices": {
+              "gyro": {"identity": {"text": "gyr $GYR bridge (1 axis) on /dev/pts/7"}, "port": "/dev/pts/7",
+                       "protocol": "gyr"},
+              "turntable": {"identity": {"text": "zaber deviceid 50419 s/n 33857 fw 7.38"},
+                            "port": "/dev/pts/6", "protocol": "zaber"},
+              "simulated_bench": {"accel": 400, "heading_deg": 123.4, "seed": "1"}},
+            "sensor": {"name": "adis16495"}})")
+                                        .object();
+        panel.setSessionView(session);
+        const QString text = panel.sessionDevicesText();
+        QVERIFY2(text.contains(QStringLiteral("zaber deviceid 50419 s/n 33857 fw 7.38")), qPrintable(text));
+        QVERIFY2(text.contains(QStringLiteral("/dev/pts/7")), qPrintable(text));
+        QVERIFY2(text.contains(QStringLiteral("123.40")), qPrintable(text));
+        QVERIFY2(text.contains(QStringLiteral("adis16495")), qPrintable(text));
+        QVERIFY(panel.sensorName() != QStringLiteral("adis16495")); // today's settings are left alone
+        panel.setSessionView(QJsonObject());
+        QVERIFY(panel.sessionDevicesText().isEmpty());
     }
 
     void plotsRenderAsVectorsIntoPdf() {

@@ -2,6 +2,7 @@
 #include "core/math/angles.h"
 
 #include <QEvent>
+#include <QLocale>
 #include <QPainter>
 #include <QPainterPath>
 
@@ -69,13 +70,13 @@ void CompassDial::clear() {
 QString CompassDial::headingText() const {
     if (!valid_)
         return {};
-    return tr("Heading %1°").arg(heading_, 0, 'f', decimalsFor(sigma_));
+    return tr("Heading %1°").arg(QLocale().toString(heading_, 'f', decimalsFor(sigma_)));
 }
 
 QString CompassDial::sigmaText() const {
     if (!valid_)
         return {};
-    return tr("σ = %1° (1σ)").arg(sigma_, 0, 'f', decimalsFor(sigma_) + 1);
+    return tr("σ = %1° (1σ)").arg(QLocale().toString(sigma_, 'f', decimalsFor(sigma_) + 1));
 }
 
 QString CompassDial::intervalText() const {
@@ -89,7 +90,14 @@ QString CompassDial::intervalText() const {
         const double scale = std::pow(10.0, dec);
         return std::round(deg * scale) / scale >= 360.0 ? 0.0 : deg;
     };
-    return tr("95 %: %1° … %2°").arg(shown(lo_), 0, 'f', dec).arg(shown(hi_), 0, 'f', dec);
+    const QLocale l;
+    return tr("95 %: %1° … %2°").arg(l.toString(shown(lo_), 'f', dec), l.toString(shown(hi_), 'f', dec));
+}
+
+void CompassDial::setCaveat(const QString& text) {
+    caveat_ = text;
+    setToolTip(text);
+    update();
 }
 
 void CompassDial::changeEvent(QEvent* event) {
@@ -118,7 +126,7 @@ void CompassDial::renderTo(QPainter& p, const QRectF& target) const {
     QFont f = font();
     const QFontMetricsF fm(f, p.device());
     const double lineH = fm.height();
-    const int textLines = valid_ ? 3 : 2;
+    const int textLines = valid_ ? (caveat_.isEmpty() ? 3 : 4) : 2;
     const double textH = textLines * lineH * 1.15 + 6;
     const double side = std::max(40.0, std::min(target.width(), target.height() - textH) - 8);
     const QPointF c(target.center().x(), target.top() + 4 + side / 2);
@@ -205,6 +213,11 @@ void CompassDial::renderTo(QPainter& p, const QRectF& target) const {
         line(headingText(), true);
         line(sigmaText(), false);
         line(intervalText(), false);
+        if (!caveat_.isEmpty()) {
+            p.setPen(QColor(215, 120, 0));
+            line(QStringLiteral("⚠ ") + caveat_, true);
+            p.setPen(fg);
+        }
     } else {
         line(tr("No heading yet"), true);
         line(error_.isEmpty() ? tr("Waiting for data") : error_, false);

@@ -16,11 +16,16 @@ public:
     // An invalid estimate shows its error instead of a heading.
     void setEstimate(const HeadingEstimate& estimate);
     void clear();
+    // A warning that changes the result (e.g. a bias the sigma does not include), drawn under the numbers
+    // in the warning colour with its full text as the tooltip; "" removes it. clear() keeps it.
+    void setCaveat(const QString& text);
+    QString caveat() const { return caveat_; }
     bool hasHeading() const { return valid_; }
     double headingDeg() const { return heading_; }
     double sigmaDeg() const { return sigma_; }
 
-    // The three lines under the dial, as shown ("" lines when there is no heading).
+    // The three lines under the dial, as shown ("" lines when there is no heading); numbers in the UI
+    // locale (QLocale(): "Kurs 41,2°" in German).
     QString headingText() const;
     QString sigmaText() const;
     QString intervalText() const;
@@ -38,7 +43,7 @@ protected:
 private:
     bool valid_ = false;
     double heading_ = 0.0, sigma_ = 0.0, lo_ = 0.0, hi_ = 0.0;
-    QString method_, error_;
+    QString method_, error_, caveat_;
 };
 
 } // namespace northseek::widgets

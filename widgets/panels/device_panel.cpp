@@ -11,8 +11,10 @@
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
+#include <QJsonObject>
 #include <QLabel>
 #include <QLineEdit>
+#include <QLocale>
 #include <QMessageBox>
 #include <QRadioButton>
 #include <QSettings>
@@ -72,6 +74,12 @@ QLabel* statusLabel(QWidget* parent) {
 
 DevicePanel::DevicePanel(QWidget* parent) : QWidget(parent) {
     auto* layout = new QVBoxLayout(this);
+    sessionBox_ = new QGroupBox(tr("Recorded with"), this);
+    auto* sl = new QVBoxLayout(sessionBox_);
+    sessionText_ = statusLabel(sessionBox_);
+    sl->addWidget(sessionText_);
+    sessionBox_->hide();
+    layout->addWidget(sessionBox_);
     auto* modeRow = new QHBoxLayout;
     simRadio_ = new QRadioButton(tr("Simulated bench"), this);
     hwRadio_ = new QRadioButton(tr("Hardware"), this);
@@ -332,11 +340,10 @@ void DevicePanel::setIdentity(const QString& device, const QString& text) {
 }
 
 void DevicePanel::setStreamStats(double sampleRateHz, quint64 samples, quint64 dropped, quint64 gaps) {
+    const QLocale l;
     stats_->setText(tr("%1 Hz, %2 samples, %3 dropped in %4 gaps")
-                        .arg(sampleRateHz, 0, 'f', 1)
-                        .arg(samples)
-                        .arg(dropped)
-                        .arg(gaps));
+                        .arg(l.toString(sampleRateHz, 'f', 1), l.toString(samples), l.toString(dropped),
+                             l.toString(gaps)));
 }
 
 void DevicePanel::resetStatus() {
@@ -345,6 +352,52 @@ void DevicePanel::resetStatus() {
     tableId_->clear();
     gyroId_->clear();
     stats_->setText(tr("no data"));
+}
+
+void DevicePanel::setSessionView(const QJsonObject& session) {
+    const QJsonObject devices = session.value(QLatin1String("devices")).toObject();
+    if (devices.isEmpty()) {
+        sessionText_->clear();
+        sessionBox_->hide();
+        return;
+    }
+    QStringList lines;
+    auto str = [](const QJsonObject& o, const char* key) {
+        return o.value(QLatin1String(key)).toVariant().toString();
+    };
+    const QJsonObject sim = devices.value(QLatin1String("simulated_bench")).toObject();
+    const QString simHeading = QLocale().toString(sim.value(QLatin1String("heading_deg")).toDouble(), 'f', 2);
+    if (sim.value(QLatin1String("model_only")).toBool())
+        lines << tr("Simulated model (no serial bench): true heading %1°, seed %2")
+                     .arg(simHeading, str(sim, "seed"));
+    else if (!sim.isEmpty())
+        lines << tr("Simulated bench: true heading %1°, seed %2, speed-up %3×")
+                     .arg(simHeading, str(sim, "seed"),
+                          QLocale().toString(sim.value(QLatin1String("accel")).toDouble()));
+    const QString sensor = session.value(QLatin1String("sensor")).isObject()
+                               ? str(session.value(QLatin1String("sensor")).toObject(), "name")
+                               : str(session, "sensor");
+    if (!sensor.isEmpty())
+        lines << tr("Gyro noise model: %1").arg(sensor);
+    for (const auto& [key, name] : {std::pair{"turntable", tr("Turntable")}, std::pair{"gyro", tr("Gyro")}}) {
+        const QJsonObject d = devices.value(QLatin1String(key)).toObject();
+        if (d.isEmpty())
+            continue;
+        const QJsonObject id = d.value(QLatin1String("identity")).toObject();
+        const QString text = str(id, "text");
+        lines << tr("%1: %2 (protocol %3, port %4)")
+                     .arg(name, text.isEmpty() ? tr("not identified") : text, str(d, "protocol"),
+                          str(d, "port"));
+        setIdentity(QString::fromLatin1(key), text);
+        (QLatin1String(key) == QLatin1String("turntable") ? tableState_ : gyroState_)
+            ->setText(tr("recorded"));
+    }
+    sessionText_->setText(lines.join(QLatin1Char('\n')));
+    sessionBox_->show();
+}
+
+QString DevicePanel::sessionDevicesText() const {
+    return sessionBox_->isHidden() ? QString() : sessionText_->text();
 }
 
 void DevicePanel::saveSettings(QSettings& s) const {

@@ -12,6 +12,7 @@
 class QComboBox;
 class QDoubleSpinBox;
 class QGroupBox;
+class QJsonObject;
 class QLabel;
 class QRadioButton;
 class QSettings;
@@ -48,7 +49,12 @@ public:
     void setIdentity(const QString& device, const QString& text);
     void setStreamStats(double sampleRateHz, quint64 samples, quint64 dropped, quint64 gaps);
     void resetStatus();
-    void setEditable(bool editable); // locked while a run is going
+    // A replayed session: shows the devices it was recorded with (session.json "devices" and "sensor":
+    // identities, ports, protocols, the simulated bench), above today's settings for the next run, and
+    // fills the connection box with the recorded identities. An empty object hides it again.
+    void setSessionView(const QJsonObject& session);
+    QString sessionDevicesText() const; // what that box shows ("" when hidden)
+    void setEditable(bool editable);    // locked while a run is going
 
     void saveSettings(QSettings& settings) const;
     void loadSettings(QSettings& settings);
@@ -71,6 +77,8 @@ private:
     QComboBox *tableProto_ = nullptr, *tablePort_ = nullptr, *gyroProto_ = nullptr, *gyroPort_ = nullptr;
     QSpinBox *tableBaud_ = nullptr, *gyroBaud_ = nullptr;
     QDoubleSpinBox* gyroRate_ = nullptr;
+    QGroupBox* sessionBox_ = nullptr;
+    QLabel* sessionText_ = nullptr;
     QLabel *tableState_ = nullptr, *tableId_ = nullptr, *gyroState_ = nullptr, *gyroId_ = nullptr,
            *stats_ = nullptr;
 };

@@ -407,13 +407,22 @@ void PlanPanel::updatePrediction() {
     prediction_->setPrediction(predT_, predSigma_);
     prediction_->setTarget(req.target_deg);
     prediction_->setPlanEnd(planTotal_);
+    // The planner names its method in English ("closed form" | "covariance model"); shown translated.
+    const QString method = pred.method == "closed form"        ? tr("closed form")
+                           : pred.method == "covariance model" ? tr("covariance model")
+                                                               : QString::fromStdString(pred.method);
+    const QLocale l;
+    const QString target = l.toString(req.target_deg, 'g', 3);
     summary_->setText(
-        tr("Sensor %1, %2: σ ≈ %3° after %4 (h:mm:ss); %5° needs %6.")
-            .arg(sensorName_, QString::fromStdString(pred.method))
-            .arg(std::isfinite(predEnd_) ? QString::number(predEnd_, 'f', 2) : QStringLiteral("∞"))
-            .arg(formatDuration(planTotal_))
-            .arg(req.target_deg, 0, 'g', 3)
-            .arg(formatDuration(timeToTarget_)));
+        std::isfinite(timeToTarget_)
+            ? tr("Sensor %1, %2: σ ≈ %3° after %4 (h:mm:ss); %5° needs %6.")
+                  .arg(sensorName_, method,
+                       std::isfinite(predEnd_) ? l.toString(predEnd_, 'f', 2) : QStringLiteral("∞"),
+                       formatDuration(planTotal_), target, formatDuration(timeToTarget_))
+            : tr("Sensor %1, %2: σ ≈ %3° after %4 (h:mm:ss); this plan never reaches %5°.")
+                  .arg(sensorName_, method,
+                       std::isfinite(predEnd_) ? l.toString(predEnd_, 'f', 2) : QStringLiteral("∞"),
+                       formatDuration(planTotal_), target));
 }
 
 void PlanPanel::setEditable(bool editable) {

@@ -51,7 +51,8 @@ public:
     QCustomPlot* customPlot() const { return plot_; } // for tests and special needs; prefer the typed methods
 
     QSize sizeHint() const override { return {640, 360}; }
-    QSize minimumSizeHint() const override { return {280, 180}; }
+    // Small enough for a 1024x600 screen with the docks around it.
+    QSize minimumSizeHint() const override { return {220, 140}; }
 
 protected:
     // Called just before every replot with the pixel width of the data area: re-decimate here when needed.

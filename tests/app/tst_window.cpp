@@ -1,0 +1,194 @@
+// The main window as the operator meets it on a small screen, in German, and replaying a session: it fits,
+// it can be put back in order, replay draws every plot, readouts follow the UI locale, warnings and notes
+// are not lost. Offscreen (the offscreen platform's screen is 800x600, smaller than the 1024x600 target).
+#include "app/gui/main_window.h"
+#include "widgets/compass/compass_dial.h"
+#include "widgets/panels/device_panel.h"
+#include "widgets/plots/allan_plot.h"
+#include "widgets/plots/heading_convergence_plot.h"
+
+#include <QDir>
+#include <QDockWidget>
+#include <QFile>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QLabel>
+#include <QPlainTextEdit>
+#include <QProcess>
+#include <QScreen>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QTreeWidget>
+#include <QtTest>
+
+class TestWindow : public QObject {
+    Q_OBJECT
+    QTemporaryDir work_;
+    QString session_; // one short simulated four-position session, recorded once
+
+private slots:
+    void initTestCase() {
+        QVERIFY(work_.isValid());
+        QStandardPaths::setTestModeEnabled(true);
+        QSettings().clear();
+        const QString plan = work_.filePath(QStringLiteral("plan.json"));
+        QFile f(plan);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(R"({"name": "Four short", "scheme": "positions", "positions_deg": [0, 90, 180, 270],
+                    "dwell_s": 60, "settle_s": 1, "sweeps": 1, "order": "forward", "warmup_s": 0})");
+        f.close();
+        session_ = work_.filePath(QStringLiteral("session"));
+        QProcess cli;
+        cli.start(QStringLiteral(NORTHSEEK_CLI_EXE),
+                  {QStringLiteral("simulate"), QStringLiteral("--plan"), plan, QStringLiteral("--heading"),
+                   QStringLiteral("41.2"), QStringLiteral("--latitude"), QStringLiteral("29.5"),
+                   QStringLiteral("--seed"), QStringLiteral("3"), QStringLiteral("--out"), session_});
+        QVERIFY(cli.waitForFinished(60000));
+        QVERIFY2(cli.exitCode() == 0, cli.readAllStandardError().constData());
+    }
+
+    // The whole window fits a 1024x600 screen, and opens no larger than the screen it is on.
+    void fitsASmallScreen() {
+        MainWindow w;
+        const QSize min = w.minimumSizeHint();
+        QVERIFY2(min.width() <= 1024 && min.height() <= 600,
+                 qPrintable(QStringLiteral("minimum %1x%2").arg(min.width()).arg(min.height())));
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        const QRect avail = w.screen()->availableGeometry();
+        QVERIFY2(w.width() <= avail.width() && w.height() <= avail.height(),
+                 qPrintable(QStringLiteral("window %1x%2 on a %3x%4 screen")
+                                .arg(w.width())
+                                .arg(w.height())
+                                .arg(avail.width())
+                                .arg(avail.height())));
+        // Small: the bottom plots share one set of tabs instead of three narrow columns.
+        QVERIFY(w.width() < MainWindow::kCompactWidth);
+        auto* allanDock = w.allanPlot()->parentWidget();
+        while (allanDock && !qobject_cast<QDockWidget*>(allanDock))
+            allanDock = allanDock->parentWidget();
+        QVERIFY(allanDock);
+        QVERIFY(!w.tabifiedDockWidgets(static_cast<QDockWidget*>(allanDock)).isEmpty());
+    }
+
+    // View > Reset layout brings a closed or floating dock back.
+    void resetLayoutRestoresTheDocks() {
+        MainWindow w;
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        auto* compassDock = qobject_cast<QDockWidget*>(w.compass()->parentWidget());
+        QVERIFY(compassDock);
+        compassDock->hide();
+        auto* notesDock = qobject_cast<QDockWidget*>(w.notes()->parentWidget());
+        QVERIFY(notesDock);
+        notesDock->setFloating(true);
+        w.resetLayout();
+        QVERIFY(compassDock->isVisibleTo(&w));
+        QVERIFY(!notesDock->isFloating());
+        const QRect avail = w.screen()->availableGeometry();
+        QVERIFY(w.width() <= avail.width() && w.height() <= avail.height());
+    }
+
+    // --open: the Allan plot with its noise fit and the convergence plot are drawn, the devices are the
+    // session's; in German the heading reads with a decimal comma and no event kind stays English.
+    void replayDrawsEveryPlotInTheUiLocale() {
+        const QLocale before;
+        QLocale::setDefault(QLocale(QLocale::German, QLocale::Germany));
+        MainWindow w;
+        QSignalSpy finished(&w, &MainWindow::runFinished);
+        QString err;
+        const bool opened = w.openSession(session_, &err);
+        const bool done = opened && finished.wait(60000);
+        const QString heading = w.compass()->headingText();
+        const QString devices = w.devicePanel()->sessionDevicesText();
+        QLocale::setDefault(before);
+        QVERIFY2(opened, qPrintable(err));
+        QVERIFY(done);
+        QVERIFY(w.allanPlot()->curvePointCount() >= 4);
+        QVERIFY(w.allanPlot()->hasNoiseModel());
+        QVERIFY(w.convergencePlot()->estimateCount() >= 2);
+        QVERIFY(w.hasResult());
+        // "Heading 41,2°" (the translator is not loaded here; the number is the locale's).
+        QVERIFY2(QRegularExpression(QStringLiteral("\\d+,\\d")).match(heading).hasMatch(),
+                 qPrintable(heading));
+        QVERIFY2(!heading.contains(QLatin1Char('.')), qPrintable(heading));
+        // `simulate` records the model bench: its true heading, in the UI locale.
+        QVERIFY2(devices.contains(QStringLiteral("41,20")), qPrintable(devices));
+        // Event kinds come through eventKindDisplayName (translated), one per kind.
+        auto* log = w.findChild<QTreeWidget*>();
+        QVERIFY(log && log->topLevelItemCount() > 4);
+        const QStringList kinds = {MainWindow::eventKindDisplayName(northseek::stream::EventKind::State),
+                                   MainWindow::eventKindDisplayName(northseek::stream::EventKind::Move),
+                                   MainWindow::eventKindDisplayName(northseek::stream::EventKind::Position),
+                                   MainWindow::eventKindDisplayName(northseek::stream::EventKind::Estimate),
+                                   MainWindow::eventKindDisplayName(northseek::stream::EventKind::Info),
+                                   MainWindow::eventKindDisplayName(northseek::stream::EventKind::Error),
+                                   MainWindow::eventKindDisplayName(northseek::stream::EventKind::Fault),
+                                   MainWindow::eventKindDisplayName(northseek::stream::EventKind::Recovery)};
+        for (int i = 0; i < log->topLevelItemCount(); ++i)
+            QVERIFY2(kinds.contains(log->topLevelItem(i)->text(1)),
+                     qPrintable(log->topLevelItem(i)->text(1)));
+    }
+
+    // Notes typed after the run go into session.json; until then the window knows they are unsaved.
+    void notesAfterTheRunAreSaved() {
+        MainWindow w;
+        QSignalSpy finished(&w, &MainWindow::runFinished);
+        QString err;
+        QVERIFY2(w.openSession(session_, &err), qPrintable(err));
+        QVERIFY(finished.wait(60000));
+        QVERIFY(!w.hasUnsavedNotes());
+        w.notes()->setPlainText(QStringLiteral("gyro warm, door open"));
+        QVERIFY(w.hasUnsavedNotes());
+        QVERIFY2(w.saveNotes(&err), qPrintable(err));
+        QVERIFY(!w.hasUnsavedNotes());
+        QFile sj(QDir(session_).filePath(QStringLiteral("session.json")));
+        QVERIFY(sj.open(QIODevice::ReadOnly));
+        const QJsonObject o = QJsonDocument::fromJson(sj.readAll()).object();
+        QCOMPARE(o.value(QLatin1String("notes")).toString(), QStringLiteral("gyro warm, door open"));
+        QVERIFY(o.contains(QLatin1String("results"))); // the rest of the file is kept
+        // Without a session the notes cannot be kept, and the window says so.
+        MainWindow fresh;
+        fresh.notes()->setPlainText(QStringLiteral("nowhere to go"));
+        QVERIFY(fresh.hasUnsavedNotes());
+        QVERIFY(!fresh.saveNotes(&err));
+        QVERIFY(!err.isEmpty());
+    }
+
+    // A "warning:" event changes the result: replayed from events.csv, it becomes the banner and the
+    // heading's caveat; a session without one shows neither.
+    void warningEventIsABannerAndACaveat() {
+        const QString copy = work_.filePath(QStringLiteral("warned"));
+        QVERIFY(QDir().mkpath(copy));
+        for (const char* name : {"session.json", "samples.csv", "events.csv"})
+            QVERIFY(QFile::copy(QDir(session_).filePath(QLatin1String(name)),
+                                QDir(copy).filePath(QLatin1String(name))));
+        {
+            QFile ev(QDir(copy).filePath(QStringLiteral("events.csv")));
+            QVERIFY(ev.open(QIODevice::Append));
+            ev.write(
+                "1.5,2026-12-17T18:18:46.894Z,info,,\"warning: expect a heading bias of degrees that the "
+                "sigma does not include\"\n");
+        }
+        MainWindow plain;
+        QSignalSpy plainDone(&plain, &MainWindow::runFinished);
+        QString err;
+        QVERIFY2(plain.openSession(session_, &err), qPrintable(err));
+        QVERIFY(plainDone.wait(60000));
+        QVERIFY(plain.resultWarning().isEmpty());
+        QVERIFY(plain.compass()->caveat().isEmpty());
+
+        MainWindow w;
+        QSignalSpy finished(&w, &MainWindow::runFinished);
+        QVERIFY2(w.openSession(copy, &err), qPrintable(err));
+        QVERIFY(finished.wait(60000));
+        QVERIFY2(w.resultWarning().startsWith(QStringLiteral("expect a heading bias")),
+                 qPrintable(w.resultWarning()));
+        QVERIFY(!w.compass()->caveat().isEmpty());
+        QVERIFY(w.hasResult()); // the caveat goes with the heading, it does not replace it
+    }
+};
+
+QTEST_MAIN(TestWindow)
+#include "tst_window.moc"
