@@ -31,7 +31,7 @@ void GrblTurntable::line(const std::string& text, std::function<void(const GrblL
     c.timeout_s = timeout_s > 0 ? timeout_s : settings_.replyTimeout_s;
     c.optional = optional;
     c.onFail = onFail;
-    c.onLine = [onLine, onFail](std::string_view l) {
+    c.onLine = [this, onLine, onFail](std::string_view l) {
         const auto d = codecs::decodeGrbl(l);
         if (!d.ok())
             return CommandQueue::Match::NotMine;
@@ -41,6 +41,7 @@ void GrblTurntable::line(const std::string& text, std::function<void(const GrblL
                 onLine(*d.value);
             return CommandQueue::Match::Done;
         case GrblKind::Error:
+            lastError_ = d.value->code;
             if (onFail)
                 onFail(QString::fromStdString(codecs::grblErrorText(d.value->code)));
             return CommandQueue::Match::Done;
@@ -88,6 +89,8 @@ void GrblTurntable::identify(bool reconnect) {
                  limits_.max_rate_dps = l.value / 60.0;
              if (l.code == 100 && l.value > 0)
                  limits_.resolution_deg = 1.0 / l.value;
+             if (l.code == 22)
+                 homingEnabled_ = l.value != 0.0;
          },
          {});
     if (settings_.grblMaxRateDps > 0)
@@ -202,22 +205,74 @@ void GrblTurntable::sendStop() {
         writeRealtime(codecs::grbl::feedHold);
 }
 
+// Unlocks an alarm with $X (settings.md: the alarm lock only keeps G-code out; the table has no limit
+// switches that could have tripped, so the position is kept but steps may have been lost), then runs `next`.
+void GrblTurntable::unlockThen(const QString& why, std::function<void()> next) {
+    emit warning(
+        QStringLiteral("turntable controller is in alarm; unlocking it with $X for %1 (home it if it may "
+                       "have lost steps)")
+            .arg(why));
+    line(
+        "$X",
+        [this, next](const GrblLine& l) {
+            if (l.kind != GrblKind::Ok)
+                return;
+            grblState_ = QStringLiteral("Idle");
+            next();
+        },
+        [this, why](const QString& reason) {
+            if (motion_.kind != MotionKind::None)
+                failMotion(QStringLiteral("turntable cannot unlock its alarm for %1: %2").arg(why, reason),
+                           false);
+        });
+}
+
 void GrblTurntable::startMove(const std::string& gcode, double target, double dist, const QString& what) {
-    if (grblState_ == QLatin1String("Alarm")) {
-        emit error(QStringLiteral("turntable cannot start %1: the controller is in alarm (home or unlock it)")
-                       .arg(what));
-        return;
-    }
     beginMotion(MotionKind::Move, target, moveTimeoutFor(dist));
+    ++motionSerial_;
+    const std::uint64_t serial = motionSerial_;
+    if (grblState_ == QLatin1String("Alarm"))
+        unlockThen(what, [this, gcode, what, serial] { sendMove(gcode, what, 0, serial); });
+    else
+        sendMove(gcode, what, 0, serial);
+}
+
+// error:9 (G-code locked: a jog still ending) and error:8 (not idle) pass: retried after 50 ... 800 ms, five
+// times at most (issue #14); an alarm in between is unlocked first.
+void GrblTurntable::sendMove(const std::string& gcode, const QString& what, int attempt,
+                             std::uint64_t serial) {
     line(
         gcode,
-        [this](const GrblLine&) {
-            if (motion_.kind == MotionKind::Move)
+        [this, serial](const GrblLine&) {
+            if (motion_.kind == MotionKind::Move && serial == motionSerial_)
                 motionAccepted();
         },
-        [this, what](const QString& why) {
-            if (motion_.kind == MotionKind::Move)
-                failMotion(QStringLiteral("turntable rejected %1: %2").arg(what, why), false);
+        [this, gcode, what, attempt, serial](const QString& why) {
+            if (motion_.kind != MotionKind::Move || serial != motionSerial_)
+                return;
+            const bool transient = lastError_ == 9 || lastError_ == 8;
+            if (transient && attempt < maxRetries) {
+                const int delayMs = 50 << attempt;
+                emit warning(QStringLiteral("turntable rejected %1 (%2): retrying in %3 ms")
+                                 .arg(what, why)
+                                 .arg(delayMs));
+                QTimer::singleShot(delayMs, this, [this, gcode, what, attempt, serial] {
+                    if (motion_.kind != MotionKind::Move || serial != motionSerial_ ||
+                        state_ != DeviceState::Connected)
+                        return;
+                    if (grblState_ == QLatin1String("Alarm"))
+                        unlockThen(what, [this, gcode, what, attempt, serial] {
+                            sendMove(gcode, what, attempt + 1, serial);
+                        });
+                    else
+                        sendMove(gcode, what, attempt + 1, serial);
+                });
+                return;
+            }
+            failMotion(QStringLiteral("turntable rejected %1: %2%3")
+                           .arg(what, why,
+                                transient ? QStringLiteral(" (after %1 retries)").arg(attempt) : QString()),
+                       false);
         });
 }
 
@@ -259,6 +314,8 @@ void GrblTurntable::rotateAt(double dps) {
         return;
     beginMotion(MotionKind::Rotate, 0.0, 0.0);
     const std::string j = codecs::encodeGrblJog(dps);
+    if (grblState_ == QLatin1String("Alarm"))
+        unlockThen(QStringLiteral("the rotation"), [] {});
     line(
         j.substr(0, j.size() - 1),
         [this](const GrblLine&) {
@@ -286,6 +343,26 @@ void GrblTurntable::stop() {
 void GrblTurntable::home() {
     if (!requireConnected("home"))
         return;
+    if (!homingEnabled_) {
+        // $22=0: the controller has no homing cycle ($H is error:5). The position it counts is the reference;
+        // an alarm is unlocked.
+        beginMotion(MotionKind::Home, 0.0, settings_.homeTimeout_s);
+        auto done = [this] {
+            if (motion_.kind != MotionKind::Home)
+                return;
+            emit warning(
+                QStringLiteral("turntable controller has homing disabled ($22=0): its current position "
+                               "(%1 deg) is taken as the reference")
+                    .arg(deg(status_.position_deg)));
+            status_.homed = true;
+            finishMotion();
+        };
+        if (grblState_ == QLatin1String("Alarm"))
+            unlockThen(QStringLiteral("homing"), done);
+        else
+            done();
+        return;
+    }
     beginMotion(MotionKind::Home, 0.0, settings_.homeTimeout_s);
     // GRBL answers $H only when the cycle has finished: its reply timeout is the homing timeout.
     line(

@@ -30,7 +30,10 @@ private:
               CommandQueue::OnFail onFail, double timeout_s = 0.0, bool optional = false);
     void handleStatus(const codecs::GrblStatus& st);
     void startMove(const std::string& gcode, double target, double distance, const QString& what);
+    void sendMove(const std::string& gcode, const QString& what, int attempt, std::uint64_t serial);
+    void unlockThen(const QString& why, std::function<void()> next);
     void writeRealtime(char c);
+    static constexpr int maxRetries = 5;
 
     DeviceIdentity pending_;
     QString grblState_;
@@ -38,6 +41,9 @@ private:
     bool statusOutstanding_ = false;
     QElapsedTimer sinceStatusQuery_;
     bool resetAfterHold_ = false;
+    bool homingEnabled_ = true; // $22, from $$
+    int lastError_ = 0;         // the last error:N a command got
+    std::uint64_t motionSerial_ = 0;
 };
 
 } // namespace northseek::io

@@ -137,9 +137,22 @@ void ZaberTurntable::handleLine(std::string_view line) {
     if (line.empty())
         return;
     if (line.front() == '!') {
-        // Alert (comm.alert 1): a move finished; poll now instead of waiting for the next tick.
+        // Alert (comm.alert 1): `!01 1 IDLE FF` when a motion ends. A fault in it fails the move at once;
+        // otherwise the position is read now instead of at the next tick.
         const auto r = codecs::decodeZaber(line);
-        if (r.ok() && motion_.kind != MotionKind::None && queue_->idle())
+        if (!r.ok() || (r.value->device != settings_.zaberDevice && settings_.zaberDevice != 0))
+            return;
+        ++alerts_;
+        applyFlags(*r.value);
+        if (codecs::zaberFlagIsFault(r.value->flag) && motion_.kind != MotionKind::None) {
+            failMotion(QStringLiteral("turntable fault while moving (alert, at %1 deg): %2")
+                           .arg(deg(status_.position_deg),
+                                QString::fromStdString(codecs::zaberFlagText(r.value->flag))),
+                       true);
+            command("warnings clear", false, {}, {}, true);
+            return;
+        }
+        if (motion_.kind != MotionKind::None && queue_->size() < 2)
             poll();
     }
     // '#' info lines and replies nobody waits for are ignored.
@@ -162,6 +175,8 @@ void ZaberTurntable::poll() {
             command("warnings clear", false, {}, {}, true);
             return;
         }
+        if (!r.busy && r.flag != "WR" && motion_.kind == MotionKind::Home)
+            status_.homed = true;
         updateMoving(r.busy);
     });
 }
@@ -173,24 +188,46 @@ void ZaberTurntable::sendStop() {
 void ZaberTurntable::startMotionCommand(MotionKind kind, const std::string& cmd, double target,
                                         double timeout_s, const QString& what) {
     beginMotion(kind, target, timeout_s);
-    const MotionKind k = kind;
+    ++motionSerial_;
+    sendMotionCommand(kind, cmd, what, 0, motionSerial_);
+}
+
+// A rejection the manual calls transient (AGAIN: "the device is busy, try again"; BUSY: it cannot take the
+// command while moving) is retried after 50, 100, 200, 400, 800 ms, then reported (issue #14).
+void ZaberTurntable::sendMotionCommand(MotionKind kind, const std::string& cmd, const QString& what,
+                                       int attempt, std::uint64_t serial) {
     command(
         cmd, kind != MotionKind::Stop && kind != MotionKind::Home,
-        [this, k, what](const ZaberReply& r) {
-            if (motion_.kind != k)
+        [this, kind, cmd, what, attempt, serial](const ZaberReply& r) {
+            if (motion_.kind != kind || serial != motionSerial_)
                 return; // replaced by a newer command meanwhile
             if (!r.ok) {
-                failMotion(QStringLiteral("turntable rejected %1: %2")
-                               .arg(what, QString::fromStdString(codecs::zaberRejectText(r.data))),
-                           false);
+                const bool transient = r.data == "AGAIN" || r.data == "BUSY";
+                if (transient && attempt < maxRetries) {
+                    const int delayMs = 50 << attempt;
+                    emit warning(QStringLiteral("turntable rejected %1 (%2): retrying in %3 ms")
+                                     .arg(what, QString::fromStdString(codecs::zaberRejectText(r.data)))
+                                     .arg(delayMs));
+                    QTimer::singleShot(delayMs, this, [this, kind, cmd, what, attempt, serial] {
+                        if (motion_.kind == kind && serial == motionSerial_ &&
+                            state_ == DeviceState::Connected)
+                            sendMotionCommand(kind, cmd, what, attempt + 1, serial);
+                    });
+                    return;
+                }
+                failMotion(
+                    QStringLiteral("turntable rejected %1: %2%3")
+                        .arg(what, QString::fromStdString(codecs::zaberRejectText(r.data)),
+                             transient ? QStringLiteral(" (after %1 retries)").arg(attempt) : QString()),
+                    false);
                 return;
             }
             motionAccepted();
-            if (k == MotionKind::Rotate)
+            if (kind == MotionKind::Rotate)
                 emit positionChanged(status_.position_deg);
         },
-        [this, k, what](const QString& why) {
-            if (motion_.kind == k)
+        [this, kind, what, serial](const QString& why) {
+            if (motion_.kind == kind && serial == motionSerial_)
                 failMotion(QStringLiteral("turntable did not accept %1: %2").arg(what, why), false);
         });
 }
@@ -247,8 +284,9 @@ void ZaberTurntable::stop() {
 void ZaberTurntable::home() {
     if (!requireConnected("home"))
         return;
+    // Homed once the homing has finished: the poll that sees it IDLE without WR says so.
+    status_.homed = false;
     startMotionCommand(MotionKind::Home, "home", 0.0, settings_.homeTimeout_s, QStringLiteral("home"));
-    status_.homed = true;
 }
 
 } // namespace northseek::io

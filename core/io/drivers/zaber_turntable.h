@@ -30,13 +30,18 @@ private:
                  CommandQueue::OnFail onFail = {}, bool optional = false, double timeout_s = 0.0);
     void startMotionCommand(MotionKind kind, const std::string& cmd, double target, double timeout_s,
                             const QString& what);
+    void sendMotionCommand(MotionKind kind, const std::string& cmd, const QString& what, int attempt,
+                           std::uint64_t serial);
     void applyFlags(const codecs::ZaberReply& r);
+    static constexpr int maxRetries = 5;
     double stepsToDeg(double steps) const { return steps * 360.0 / cycle_; }
 
     double cycle_ = 0.0; // microsteps per revolution
     DeviceIdentity pending_;
     QString lastFlag_;
     std::uint64_t badReplies_ = 0;
+    std::uint64_t alerts_ = 0;
+    std::uint64_t motionSerial_ = 0; // which motion a delayed retry belongs to
 };
 
 } // namespace northseek::io

@@ -53,6 +53,7 @@ struct ZaberConfig {
     qint64 serial = 33857;
     int deviceId = 50419;
     QString version = QStringLiteral("7.38");
+    int build = 18360;              // version.build
     bool replyToBadChecksum = true; // RJ ... BADDATA; false: drop the line silently
 };
 
@@ -72,6 +73,7 @@ private:
     QString flag() const;
     QStringList flags() const;
     qint64 positionMicrosteps() const;
+    QString settingValue(const QString& name) const;
 
     ZaberConfig config_;
     bool alerts_ = false;
@@ -80,6 +82,7 @@ private:
     bool alertChecksum_ = false;
     bool noticeInterrupted_ = false;
     bool warnLimit_ = false;
+    bool homing_ = false;
 };
 
 struct GrblConfig {

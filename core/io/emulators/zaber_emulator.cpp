@@ -37,7 +37,7 @@ QStringList ZaberEmulator::flags() const {
     QStringList f;
     if (warnLimit_ || table_->limitHit())
         f << QStringLiteral("WL");
-    if (!table_->homed())
+    if (!table_->homed() || homing_)
         f << QStringLiteral("WR");
     if (noticeInterrupted_)
         f << QStringLiteral("NI");
@@ -63,6 +63,49 @@ QByteArray ZaberEmulator::reply(int axis, const QString& id, bool ok, const QStr
     if (checksum || checksumsAlways_)
         out += ":" + QByteArray::fromStdString(codecs::hex(codecs::zaberLrc(body.toStdString()), 2));
     return out + "\r\n";
+}
+
+// The settings a host may read (Zaber ASCII manual, settings list); empty: no such setting.
+QString ZaberEmulator::settingValue(const QString& s) const {
+    const double dpm = degPerMicrostep();
+    auto n = [](qint64 v) { return QString::number(v); };
+    if (s == QLatin1String("pos") || s == QLatin1String("encoder.pos"))
+        return n(positionMicrosteps());
+    if (s == QLatin1String("limit.cycle.dist") || s == QLatin1String("limit.max"))
+        return n(config_.cycleMicrosteps);
+    if (s == QLatin1String("limit.min") || s == QLatin1String("limit.home.pos"))
+        return n(0);
+    if (s == QLatin1String("system.serial"))
+        return n(config_.serial);
+    if (s == QLatin1String("deviceid"))
+        return n(config_.deviceId);
+    if (s == QLatin1String("peripheralid"))
+        return n(0); // an integrated device: no peripheral
+    if (s == QLatin1String("version"))
+        return config_.version;
+    if (s == QLatin1String("version.build"))
+        return n(config_.build);
+    if (s == QLatin1String("system.axiscount"))
+        return n(1);
+    if (s == QLatin1String("comm.address"))
+        return n(config_.device);
+    if (s == QLatin1String("comm.rs232.baud"))
+        return n(115200);
+    if (s == QLatin1String("comm.protocol"))
+        return n(1); // ASCII
+    if (s == QLatin1String("system.access"))
+        return n(1);
+    if (s == QLatin1String("resolution"))
+        return n(64);
+    if (s == QLatin1String("maxspeed"))
+        return n(std::llround(table_->params().max_velocity_dps / dpm * config_.velocityScale));
+    if (s == QLatin1String("accel")) // data = microsteps/s^2 * 1.6384 / 10000 (Zaber units)
+        return n(std::llround(table_->params().max_accel_dps2 / dpm * config_.velocityScale / 10000.0));
+    if (s == QLatin1String("comm.alert"))
+        return n(alerts_ ? 1 : 0);
+    if (s == QLatin1String("comm.checksum"))
+        return n(checksumsAlways_ ? 1 : 0);
+    return {};
 }
 
 QByteArray ZaberEmulator::receive(const QByteArray& bytes) {
@@ -138,32 +181,26 @@ QByteArray ZaberEmulator::handleLine(const QByteArray& raw) {
 
     if (cmd.isEmpty())
         return ok();
-    if (cmd == QLatin1String("get") && args.size() == 1) {
-        const QString& s = args[0];
-        const double dpm = degPerMicrostep();
-        if (s == QLatin1String("pos"))
-            return ok(QString::number(positionMicrosteps()));
-        if (s == QLatin1String("limit.cycle.dist"))
-            return ok(QString::number(config_.cycleMicrosteps));
-        if (s == QLatin1String("system.serial"))
-            return ok(QString::number(config_.serial));
-        if (s == QLatin1String("deviceid"))
-            return ok(QString::number(config_.deviceId));
-        if (s == QLatin1String("version"))
-            return ok(config_.version);
-        if (s == QLatin1String("maxspeed"))
-            return ok(QString::number(
-                std::llround(table_->params().max_velocity_dps / dpm * config_.velocityScale)));
-        if (s == QLatin1String("accel")) // data = microsteps/s^2 * 1.6384 / 10000 (Zaber units)
-            return ok(QString::number(
-                std::llround(table_->params().max_accel_dps2 / dpm * config_.velocityScale / 10000.0)));
-        if (s == QLatin1String("comm.alert"))
-            return ok(QString::number(alerts_ ? 1 : 0));
-        if (s == QLatin1String("comm.checksum"))
-            return ok(QString::number(checksumsAlways_ ? 1 : 0));
-        if (s == QLatin1String("encoder.pos"))
-            return ok(QString::number(positionMicrosteps()));
-        return rj("BADCOMMAND");
+    if (cmd == QLatin1String("get") && !args.isEmpty()) {
+        // `get a b ...` answers the values in order, separated by spaces (firmware 7); one unknown setting
+        // rejects the whole command.
+        QStringList values;
+        for (const QString& name : args) {
+            const QString v = settingValue(name);
+            if (v.isEmpty())
+                return rj("BADCOMMAND");
+            values << v;
+        }
+        return ok(values.join(QLatin1Char(' ')));
+    }
+    if (cmd == QLatin1String("renumber") && args.size() <= 1) {
+        // With one device on the chain, a bare renumber gives it address 1; `renumber N` sets N (1..99). The
+        // reply comes from the new address.
+        qint64 n = 1;
+        if (!args.isEmpty() && (!isInteger(args[0], &n) || n < 1 || n > 99))
+            return rj("BADDATA");
+        config_.device = static_cast<int>(n);
+        return ok();
     }
     if (cmd == QLatin1String("set") && args.size() == 2) {
         const QString& s = args[0];
@@ -175,6 +212,12 @@ QByteArray ZaberEmulator::handleLine(const QByteArray& raw) {
             if (v != 0 && v != 1)
                 return rj("BADDATA");
             (s == QLatin1String("comm.alert") ? alerts_ : checksumsAlways_) = v == 1;
+            return ok();
+        }
+        if (s == QLatin1String("comm.address")) {
+            if (v < 1 || v > 99)
+                return rj("BADDATA");
+            config_.device = static_cast<int>(v);
             return ok();
         }
         if (s == QLatin1String("maxspeed")) {
@@ -193,6 +236,7 @@ QByteArray ZaberEmulator::handleLine(const QByteArray& raw) {
     }
     if (cmd == QLatin1String("home") && args.isEmpty()) {
         noticeInterrupted_ = false;
+        homing_ = true; // the reference is lost until the homing finishes
         table_->home();
         wasBusy_ = true;
         return ok();
@@ -259,6 +303,8 @@ QByteArray ZaberEmulator::handleLine(const QByteArray& raw) {
 }
 
 QByteArray ZaberEmulator::poll() {
+    if (homing_ && table_->mode() != noise::TurntableModel::Mode::Homing)
+        homing_ = false; // finished (homed) or stopped (still no reference: the model says so)
     const bool busy = table_->busy();
     QByteArray out;
     if (wasBusy_ && !busy && alerts_) {

@@ -276,6 +276,122 @@ private slots:
         QVERIFY2(errors.isEmpty(), qPrintable(errors.join(QLatin1Char('\n'))));
     }
 
+    void rejectedMovesAreRetried_data() {
+        QTest::addColumn<QString>("protocol");
+        QTest::newRow("zaber") << QStringLiteral("zaber"); // RJ ... AGAIN
+        QTest::newRow("grbl") << QStringLiteral("grbl");   // error:9
+    }
+    // Half the moves rejected as transient (issue #14): every move still ends where it was sent, after
+    // bounded retries that are reported as warnings.
+    void rejectedMovesAreRetried() {
+        QFETCH(QString, protocol);
+        QTemporaryDir dir;
+        emulators::SimulatedBench::Options o;
+        o.turntableProtocol = protocol;
+        o.sensor = whiteFog(50.0);
+        o.accel = 10.0;
+        o.linkDir = dir.path();
+        o.faults = QStringList{QStringLiteral("turntable-reject-moves=0.5")};
+        emulators::SimulatedBench bench(o);
+        QString err;
+        QVERIFY2(bench.start(&err), qPrintable(err));
+        auto table =
+            makeTurntable(protocol, dir.filePath(QStringLiteral("turntable")), TurntableSettings(), &err);
+        QStringList errors, warnings;
+        connect(table.get(), &Turntable::error, this, [&](const QString& m) { errors << m; });
+        connect(table.get(), &Turntable::warning, this, [&](const QString& m) { warnings << m; });
+        QSignalSpy finished(table.get(), &Turntable::moveFinished);
+        table->open();
+        QTRY_VERIFY_WITH_TIMEOUT(table->state() == DeviceState::Connected, 5000);
+        const double targets[] = {90.0, 180.0, 270.0, 0.0};
+        for (int i = 0; i < 4; ++i) {
+            table->moveAbsolute(targets[i]);
+            QTRY_COMPARE_WITH_TIMEOUT(finished.count(), i + 1, 10000);
+            QVERIFY2(errors.isEmpty(), qPrintable(errors.join(QLatin1Char('\n'))));
+            QVERIFY(std::fabs(wrap180(table->position() - targets[i])) < 0.01);
+        }
+        QVERIFY(warnings.filter(QStringLiteral("retrying in")).size() >= 1);
+    }
+
+    // GRBL recovers from an alarm (issue #18): powered up locked with $22=1, a move unlocks with $X first;
+    // with $22=0 there is no homing cycle, and home() takes the position as the reference instead of failing
+    // on error:5.
+    void grblAlarmRecovery() {
+        QTemporaryDir dir;
+        emulators::SimulatedBench::Options o;
+        o.turntableProtocol = QStringLiteral("grbl");
+        o.sensor = whiteFog(50.0);
+        o.accel = 10.0;
+        o.linkDir = dir.path();
+        o.grbl.homingEnabled = true;
+        emulators::SimulatedBench bench(o);
+        QString err;
+        QVERIFY2(bench.start(&err), qPrintable(err));
+        auto table = makeTurntable(QStringLiteral("grbl"), dir.filePath(QStringLiteral("turntable")),
+                                   TurntableSettings(), &err);
+        QStringList errors, warnings;
+        connect(table.get(), &Turntable::error, this, [&](const QString& m) { errors << m; });
+        connect(table.get(), &Turntable::warning, this, [&](const QString& m) { warnings << m; });
+        QSignalSpy finished(table.get(), &Turntable::moveFinished);
+        table->open();
+        QTRY_VERIFY_WITH_TIMEOUT(table->state() == DeviceState::Connected, 5000);
+        QVERIFY(!table->status().homed);
+        table->moveAbsolute(45.0);
+        QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 10000);
+        QVERIFY2(errors.isEmpty(), qPrintable(errors.join(QLatin1Char('\n'))));
+        QVERIFY(std::fabs(table->position() - 45.0) < 0.01);
+        QVERIFY(!warnings.filter(QStringLiteral("unlocking it with $X")).isEmpty());
+        table->home(); // $22=1: a real homing cycle, back to 0
+        QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 2, 15000);
+        QVERIFY(table->status().homed);
+        QVERIFY(std::fabs(table->position()) < 0.01);
+        QVERIFY2(errors.isEmpty(), qPrintable(errors.join(QLatin1Char('\n'))));
+        bench.stop();
+
+        o.grbl.homingEnabled = false;
+        emulators::SimulatedBench plain(o);
+        QVERIFY2(plain.start(&err), qPrintable(err));
+        auto t2 = makeTurntable(QStringLiteral("grbl"), dir.filePath(QStringLiteral("turntable")),
+                                TurntableSettings(), &err);
+        QSignalSpy finished2(t2.get(), &Turntable::moveFinished);
+        QStringList errors2, warnings2;
+        connect(t2.get(), &Turntable::error, this, [&](const QString& m) { errors2 << m; });
+        connect(t2.get(), &Turntable::warning, this, [&](const QString& m) { warnings2 << m; });
+        t2->open();
+        QTRY_VERIFY_WITH_TIMEOUT(t2->state() == DeviceState::Connected, 5000);
+        t2->home();
+        QTRY_COMPARE_WITH_TIMEOUT(finished2.count(), 1, 5000);
+        QVERIFY2(errors2.isEmpty(), qPrintable(errors2.join(QLatin1Char('\n'))));
+        QVERIFY(!warnings2.filter(QStringLiteral("homing disabled ($22=0)")).isEmpty());
+        QVERIFY(t2->status().homed);
+    }
+
+    // Zaber: homed only once the homing has finished (issue #18), not when `home` is accepted.
+    void zaberHomedWhenHomingEnds() {
+        QTemporaryDir dir;
+        emulators::SimulatedBench::Options o;
+        o.sensor = whiteFog(50.0);
+        o.accel = 2.0;
+        o.linkDir = dir.path();
+        emulators::SimulatedBench bench(o);
+        QString err;
+        QVERIFY2(bench.start(&err), qPrintable(err));
+        auto table = makeTurntable(QStringLiteral("zaber"), dir.filePath(QStringLiteral("turntable")),
+                                   TurntableSettings(), &err);
+        QSignalSpy finished(table.get(), &Turntable::moveFinished);
+        table->open();
+        QTRY_VERIFY_WITH_TIMEOUT(table->state() == DeviceState::Connected, 5000);
+        QVERIFY(!table->status().homed);
+        table->moveAbsolute(120.0);
+        QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 10000);
+        table->home(); // 120 deg at 20 deg/s: 6 s simulated, 3 s here
+        QTest::qWait(600);
+        QVERIFY(table->status().moving);
+        QVERIFY(!table->status().homed);
+        QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 2, 10000);
+        QVERIFY(table->status().homed);
+    }
+
     void vectorNavHangupReconnects() {
         QTemporaryDir dir;
         emulators::SimulatedBench::Options o;

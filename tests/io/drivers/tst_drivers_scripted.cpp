@@ -271,9 +271,10 @@ private slots:
             }
             return {};
         };
+        int alarmAfter = 0; // status queries before the alarm comes
         peer.tick = [&]() -> QByteArray {
             if (mode == QLatin1String("alarm") && state == QLatin1String("Run") &&
-                peer.received.count("?") > 6) {
+                peer.received.count("?") > alarmAfter) {
                 state = QStringLiteral("Alarm");
                 return "ALARM:1\r\n";
             }
@@ -290,12 +291,15 @@ private slots:
         QCOMPARE(table->identity().model, QStringLiteral("Grbl 1.1h"));
         QCOMPARE(table->limits().max_rate_dps, 30.0);
         table->moveAbsolute(90.0);
-        QTRY_COMPARE_WITH_TIMEOUT(errors.size(), 1, 3000);
+        QTRY_COMPARE_WITH_TIMEOUT(errors.size(), 1, 4000);
         QVERIFY2(errors[0].startsWith(
                      QStringLiteral("turntable rejected the move to 90.000 deg: error:9 G-code lock")),
                  qPrintable(errors[0]));
-        QVERIFY(peer.received.contains("G90 G0 X90.000"));
+        // A lock that does not go away: retried five times with back-off (issue #14), then reported.
+        QVERIFY2(errors[0].endsWith(QStringLiteral("(after 5 retries)")), qPrintable(errors[0]));
+        QCOMPARE(int(peer.received.count("G90 G0 X90.000")), 6);
         mode = QStringLiteral("alarm");
+        alarmAfter = int(peer.received.count("?")) + 6;
         QElapsedTimer t;
         t.start();
         const int queriesBefore = int(peer.received.count("?"));

@@ -170,6 +170,7 @@ class TestEmulators : public QObject {
     Q_OBJECT
 private slots:
     void zaberVectorsOverPty();
+    void zaberDiscoveryAndHoming();
     void grblOverPty();
     void grblStreamingAndGcode();
     void vectorNavOverPty();
@@ -246,6 +247,58 @@ void TestEmulators::zaberVectorsOverPty() {
     QCOMPARE(r, QByteArray("@01 0 OK IDLE -- 1536000:") +
                     QByteArray::fromStdString(codecs::hex(codecs::zaberLrc("01 0 OK IDLE -- 1536000"), 2)) +
                     "\r\n");
+    bench.stop();
+}
+
+// What Zaber ASCII libraries ask when they discover a chain (Zaber ASCII protocol manual: renumber,
+// device-scope settings, several settings in one get), and a home that leaves WR set until it is done.
+void TestEmulators::zaberDiscoveryAndHoming() {
+    auto o = baseOptions();
+    o.accel = 5.0;
+    SimulatedBench bench(o);
+    QString err;
+    QVERIFY2(bench.start(&err), qPrintable(err));
+    PtyClient c(bench.turntablePath());
+    QCOMPARE(zaberAsk(c, "/renumber\n"), QByteArray("@01 0 OK IDLE WR 0\r\n"));
+    QCOMPARE(zaberAsk(c, "/get system.axiscount\n"), QByteArray("@01 0 OK IDLE WR 1\r\n"));
+    QCOMPARE(zaberAsk(c, "/1 get comm.address\n"), QByteArray("@01 0 OK IDLE WR 1\r\n"));
+    QCOMPARE(zaberAsk(c, "/1 1 get limit.min\n"), QByteArray("@01 1 OK IDLE WR 0\r\n"));
+    QCOMPARE(zaberAsk(c, "/1 1 get limit.max\n"), QByteArray("@01 1 OK IDLE WR 1536000\r\n"));
+    QCOMPARE(zaberAsk(c, "/1 get deviceid system.serial version\n"),
+             QByteArray("@01 0 OK IDLE WR 50419 33857 7.38\r\n"));
+    QCOMPARE(zaberAsk(c, "/1 get pos nonsense\n"), QByteArray("@01 0 RJ IDLE WR BADCOMMAND\r\n"));
+    QCOMPARE(zaberAsk(c, "/1 renumber 100\n"), QByteArray("@01 0 RJ IDLE WR BADDATA\r\n"));
+    // Renumbered, the device answers at its new address only.
+    QCOMPARE(zaberAsk(c, "/1 renumber 3\n"), QByteArray("@03 0 OK IDLE WR 0\r\n"));
+    c.send("/1 get pos\n");
+    c.pump(200);
+    QVERIFY(c.buffer().isEmpty());
+    QCOMPARE(zaberAsk(c, "/3 set comm.address 1\n"), QByteArray("@01 0 OK IDLE WR 0\r\n"));
+    // Homing: BUSY with WR all along, IDLE -- at the end, and an alert then when comm.alert is 1.
+    QCOMPARE(zaberAsk(c, "/1 1 move abs 384000\n"), QByteArray("@01 1 OK BUSY WR 0\r\n"));
+    QVERIFY(zaberWaitIdle(c));
+    QCOMPARE(zaberAsk(c, "/1 set comm.alert 1\n"), QByteArray("@01 0 OK IDLE WR 0\r\n"));
+    QCOMPARE(zaberAsk(c, "/1 home\n"), QByteArray("@01 0 OK BUSY WR 0\r\n"));
+    int busyWithWr = 0;
+    QByteArray alert;
+    for (int i = 0; i < 500; ++i) {
+        c.send("/1 get pos\n");
+        QByteArray l = c.line();
+        while (l.startsWith('!')) {
+            alert = l;
+            l = c.line();
+        }
+        if (l.contains(" IDLE "))
+            break;
+        QVERIFY2(l.startsWith("@01 0 OK BUSY WR "), l.constData());
+        ++busyWithWr;
+        QTest::qWait(10);
+    }
+    QVERIFY(busyWithWr > 3);
+    QCOMPARE(zaberAsk(c, "/1 get pos\n"), QByteArray("@01 0 OK IDLE -- 0\r\n"));
+    if (alert.isEmpty())
+        alert = c.line(1000);
+    QCOMPARE(alert, QByteArray("!01 1 IDLE --\r\n"));
     bench.stop();
 }
 
