@@ -65,7 +65,7 @@ QByteArray GyrEmulator::sampleLine(const GyroSampleContext& s) {
 VectorNavEmulator::VectorNavEmulator() = default;
 
 double VectorNavEmulator::outputRateHz() const {
-    return (paused_ || asyncType_ == 0) ? 0.0 : asyncRate_;
+    return (paused_ || ports_[0].asyncType == 0) ? 0.0 : ports_[0].asyncRate;
 }
 
 QByteArray VectorNavEmulator::frame(const QByteArray& body, bool crc16) {
@@ -99,6 +99,10 @@ QByteArray VectorNavEmulator::receive(const QByteArray& bytes) {
     return out;
 }
 
+// VN-100 user manual: `$VNRRG,<reg>[,<port>]` and `$VNWRG,<reg>,<values>[,<port>]`; the serial-port registers
+// (5 baud, 6 async type, 7 async rate) take an optional trailing port (1 or 2) and otherwise act on the port
+// the command came in on (this one: port 1). A reply echoes the register, its values and the port when one
+// was given.
 QByteArray VectorNavEmulator::handleLine(const QByteArray& raw) {
     if (log)
         log(QString::fromLatin1(raw));
@@ -125,62 +129,114 @@ QByteArray VectorNavEmulator::handleLine(const QByteArray& raw) {
     const QList<QByteArray> f = body.split(',');
     const QByteArray cmd = f[0];
     auto reply = [&](const QByteArray& b) { return frame(b, crc); };
+    auto isPortRegister = [](int reg) { return reg == 5 || reg == 6 || reg == 7; };
+    // The port field, when given: 1 or 2 (the VN-100 has two serial ports).
+    auto parsePort = [](const QByteArray& field, int* port) {
+        bool ok = false;
+        *port = field.toInt(&ok);
+        return ok && (*port == 1 || *port == 2);
+    };
     if (cmd == "VNRRG") {
         if (f.size() < 2)
             return error(5);
-        if (f.size() > 2)
+        bool ok = false;
+        const int reg = f[1].toInt(&ok);
+        if (!ok)
+            return error(7);
+        if (reg == 0 && f.size() == 2)
+            return reply("VNRRG,00," + tag_); // the user tag, empty or not
+        int port = 0;
+        if (f.size() == 3 && isPortRegister(reg)) {
+            if (!parsePort(f[2], &port))
+                return error(7);
+        } else if (f.size() > 2) {
             return error(6);
+        }
+        const QByteArray value = registerValue(reg, port == 0 ? 1 : port);
+        if (value.isEmpty())
+            return error(8);
+        const QByteArray id = QByteArray::number(reg).rightJustified(2, '0');
+        return reply("VNRRG," + id + "," + value + (port ? "," + QByteArray::number(port) : QByteArray()));
+    }
+    if (cmd == "VNWRG") {
+        if (f.size() < 3)
+            return error(5);
         bool ok = false;
         const int reg = f[1].toInt(&ok);
         if (!ok)
             return error(7);
         const QByteArray id = QByteArray::number(reg).rightJustified(2, '0');
-        switch (reg) {
-        case 1:
-            return reply("VNRRG," + id + ",VN-100T-CR");
-        case 3:
-            return reply("VNRRG," + id + ",0100012345");
-        case 5:
-            return reply("VNRRG," + id + "," + QByteArray::number(baud_));
-        case 6:
-            return reply("VNRRG," + id + "," + QByteArray::number(asyncType_));
-        case 7:
-            return reply("VNRRG," + id + "," + QByteArray::number(static_cast<int>(asyncRate_)));
-        default:
-            return error(8);
+        if (reg == 0) { // user tag: up to 20 printable characters
+            const QByteArray tag = body.mid(body.indexOf(',', 6) + 1);
+            if (tag.size() > 20)
+                return error(7);
+            tag_ = tag;
+            return reply("VNWRG,00," + tag_);
         }
-    }
-    if (cmd == "VNWRG") {
-        if (f.size() < 3)
-            return error(5);
-        bool ok = false, ok2 = false;
-        const int reg = f[1].toInt(&ok);
-        const int value = f[2].toInt(&ok2);
-        if (!ok)
-            return error(7);
-        if (reg == 1 || reg == 3)
+        if (!registerValue(reg, 1).isEmpty() && !isPortRegister(reg) && reg != 75 && reg != 76 && reg != 77)
             return error(9); // read-only
-        if (reg != 5 && reg != 6 && reg != 7)
+        if (reg >= 75 && reg <= 77) {
+            // Binary output registers: AsyncMode (0 none, 1 port 1, 2 port 2, 3 both), RateDivisor,
+            // OutputGroup, then one field per group set. Stored and echoed; binary packets are not emulated.
+            if (f.size() < 5)
+                return error(5);
+            QList<int> v;
+            for (int i = 2; i < 5; ++i) {
+                const int x = f[i].toInt(&ok, i == 4 ? 16 : 10);
+                if (!ok || x < 0)
+                    return error(7);
+                v << x;
+            }
+            if (v[0] > 3 || v[2] > 0xFF)
+                return error(7);
+            int groups = 0;
+            for (int b = 0; b < 8; ++b)
+                groups += (v[2] >> b) & 1;
+            if (f.size() < 5 + groups)
+                return error(5);
+            if (f.size() > 5 + groups)
+                return error(6);
+            for (int i = 5; i < f.size(); ++i) {
+                f[i].toInt(&ok, 16);
+                if (!ok)
+                    return error(7);
+            }
+            binaryOutput_[reg - 75] = f.mid(2).join(',');
+            return reply("VNWRG," + id + "," + binaryOutput_[reg - 75]);
+        }
+        if (!isPortRegister(reg))
             return error(8);
-        if (f.size() > 3)
+        int port = 0;
+        if (f.size() == 4) {
+            if (!parsePort(f[3], &port))
+                return error(7);
+        } else if (f.size() > 4) {
             return error(6);
+        }
+        bool ok2 = false;
+        const int value = f[2].toInt(&ok2);
         if (!ok2)
             return error(7);
         static const QList<int> bauds{9600, 19200, 38400, 57600, 115200, 128000, 230400, 460800, 921600};
         static const QList<int> rates{1, 2, 4, 5, 10, 20, 25, 40, 50, 100, 200};
+        // VN-100 async types (manual, register 6): the VN-200/300 GPS and INS outputs (20-29) are invalid
+        // here.
+        static const QList<int> types{0, 1, 2, 8, 10, 11, 12, 13, 14, 16, 17, 19, 30};
         if (reg == 5 && !bauds.contains(value))
             return error(7);
-        if (reg == 6 && value != 0 && value != 14 && value != 19)
+        if (reg == 6 && !types.contains(value))
             return error(7);
         if (reg == 7 && !rates.contains(value))
             return error(7);
+        const int p = port == 0 ? 1 : port;
+        Port& dst = ports_[p - 1];
         if (reg == 5)
-            baud_ = value;
+            dst.baud = value;
         else if (reg == 6)
-            asyncType_ = value;
+            dst.asyncType = value;
         else
-            asyncRate_ = value;
-        return reply("VNWRG," + f[1] + "," + f[2]);
+            dst.asyncRate = value;
+        return reply("VNWRG," + id + "," + f[2] + (port ? "," + f[3] : QByteArray()));
     }
     if (cmd == "VNASY") {
         if (f.size() < 2)
@@ -192,16 +248,70 @@ QByteArray VectorNavEmulator::handleLine(const QByteArray& raw) {
         paused_ = f[1] == "0";
         return reply("VNASY," + f[1]);
     }
-    if (cmd == "VNWNV" && f.size() == 1)
-        return reply("VNWNV");
+    if ((cmd == "VNWNV" || cmd == "VNTAR" || cmd == "VNKMD" || cmd == "VNKAD" || cmd == "VNSGB") &&
+        f.size() == 1)
+        return reply(cmd);
     if ((cmd == "VNRFS" || cmd == "VNRST") && f.size() == 1) {
-        asyncRate_ = 40.0;
-        asyncType_ = 14;
+        ports_[0] = ports_[1] = Port();
         paused_ = false;
-        baud_ = 115200;
+        for (QByteArray& b : binaryOutput_)
+            b = "0,0,00";
+        if (cmd == "VNRFS")
+            tag_.clear();
         return reply(cmd);
     }
     return error(4);
+}
+
+// Register contents as the device prints them; empty: no such register.
+QByteArray VectorNavEmulator::registerValue(int reg, int port) const {
+    auto join = [](std::initializer_list<QByteArray> v) {
+        QByteArray out;
+        for (const QByteArray& x : v)
+            out += (out.isEmpty() ? "" : ",") + x;
+        return out;
+    };
+    const Port& p = ports_[port - 1];
+    const Attitude& a = last_;
+    switch (reg) {
+    case 1:
+        return "VN-100T-CR";
+    case 2:
+        return "2"; // hardware revision
+    case 3:
+        return "0100012345";
+    case 4:
+        return "2.1.0.0"; // firmware: major.minor.feature.hotfix
+    case 5:
+        return QByteArray::number(p.baud);
+    case 6:
+        return QByteArray::number(p.asyncType);
+    case 7:
+        return QByteArray::number(p.asyncRate);
+    case 8:
+        return join({signedFixed(a.ypr[0], 8, 3), signedFixed(a.ypr[1], 8, 3), signedFixed(a.ypr[2], 8, 3)});
+    case 9:
+        return join({signedFixed(a.q[0], 9, 6), signedFixed(a.q[1], 9, 6), signedFixed(a.q[2], 9, 6),
+                     signedFixed(a.q[3], 9, 6)});
+    case 27: {
+        QByteArray out;
+        for (int i = 0; i < 3; ++i)
+            out += (i ? "," : "") + signedFixed(a.ypr[i], 8, 3);
+        for (int i = 0; i < 3; ++i)
+            out += "," + signedFixed(a.mag[i], 7, 4);
+        for (int i = 0; i < 3; ++i)
+            out += "," + signedFixed(a.acc[i], 7, 3);
+        for (int i = 0; i < 3; ++i)
+            out += "," + signedFixed(a.gyro[i], 9, 6);
+        return out;
+    }
+    case 75:
+    case 76:
+    case 77:
+        return binaryOutput_[reg - 75];
+    default:
+        return {};
+    }
 }
 
 QByteArray VectorNavEmulator::ymrLine(const double (&v)[12]) {
@@ -216,29 +326,70 @@ QByteArray VectorNavEmulator::ymrLine(const double (&v)[12]) {
 
 // VectorNav body frame: x forward (the sensitive axis), y right, z down. The Earth rate in (north, east,
 // down) is omega_e (cos phi, 0, -sin phi); the table turns clockwise from above, i.e. positive about z
-// (down).
+// (down). The attitude is the table's (level): quaternion (x, y, z, w), scalar last, body to NED.
 QByteArray VectorNavEmulator::sampleLine(const GyroSampleContext& s) {
     const double az = units::degToRad(s.azimuth_deg);
     const double phi = units::degToRad(s.latitude_deg);
     const double we = units::earthRateRadPerS;
-    const double gx = units::degToRad(s.rate_x_dps);
-    const double gy = -we * std::cos(phi) * std::sin(az) + units::degToRad(s.noise_y_dps);
-    const double gz = -we * std::sin(phi) + units::degToRad(s.table_rate_dps + s.noise_z_dps);
+    Attitude& a = last_;
+    a.gyro[0] = units::degToRad(s.rate_x_dps);
+    a.gyro[1] = -we * std::cos(phi) * std::sin(az) + units::degToRad(s.noise_y_dps);
+    a.gyro[2] = -we * std::sin(phi) + units::degToRad(s.table_rate_dps + s.noise_z_dps);
     const double bh = 0.30,
                  bz = 0.40 * (s.latitude_deg >= 0.0 ? 1.0 : -1.0); // gauss, magnetic north = true north
-    const double mx = bh * std::cos(az), my = -bh * std::sin(az);
-    QByteArray b;
-    if (asyncType_ == 19) {
-        b = "VNIMU," + signedFixed(mx, 7, 4) + "," + signedFixed(my, 7, 4) + "," + signedFixed(bz, 7, 4) +
-            "," + signedFixed(0.0, 7, 3) + "," + signedFixed(0.0, 7, 3) + "," + signedFixed(-9.80665, 7, 3) +
-            "," + signedFixed(gx, 9, 6) + "," + signedFixed(gy, 9, 6) + "," + signedFixed(gz, 9, 6) + "," +
-            signedFixed(s.temperature_c, 5, 1) + "," + signedFixed(101.325, 7, 3);
-    } else {
-        const double v[12] = {
-            angles::wrap180(s.azimuth_deg), 0.0, 0.0, mx, my, bz, 0.0, 0.0, -9.80665, gx, gy, gz};
+    a.mag[0] = bh * std::cos(az);
+    a.mag[1] = -bh * std::sin(az);
+    a.mag[2] = bz;
+    a.acc[0] = a.acc[1] = 0.0;
+    a.acc[2] = -9.80665;
+    a.ypr[0] = angles::wrap180(s.azimuth_deg);
+    a.ypr[1] = a.ypr[2] = 0.0;
+    const double half = units::degToRad(a.ypr[0]) / 2.0;
+    a.q[0] = a.q[1] = 0.0;
+    a.q[2] = std::sin(half);
+    a.q[3] = std::cos(half);
+    auto three = [](const double* v, int w, int d) {
+        return "," + signedFixed(v[0], w, d) + "," + signedFixed(v[1], w, d) + "," + signedFixed(v[2], w, d);
+    };
+    const double zero[3] = {0.0, 0.0, 0.0};
+    const QByteArray ypr = three(a.ypr, 8, 3), mag = three(a.mag, 7, 4), acc = three(a.acc, 7, 3),
+                     gyr = three(a.gyro, 9, 6);
+    const QByteArray quat = "," + signedFixed(a.q[0], 9, 6) + "," + signedFixed(a.q[1], 9, 6) + "," +
+                            signedFixed(a.q[2], 9, 6) + "," + signedFixed(a.q[3], 9, 6);
+    const double dt = ports_[0].asyncRate > 0.0 ? 1.0 / ports_[0].asyncRate : 0.0;
+    switch (ports_[0].asyncType) {
+    case 1:
+        return frame("VNYPR" + ypr);
+    case 2:
+        return frame("VNQTN" + quat);
+    case 8:
+        return frame("VNQMR" + quat + mag + acc + gyr);
+    case 10:
+        return frame("VNMAG" + mag);
+    case 11:
+        return frame("VNACC" + acc);
+    case 12:
+        return frame("VNGYR" + gyr);
+    case 13:
+        return frame("VNMAR" + mag + acc + gyr);
+    case 16: // yaw, pitch, roll; body acceleration without gravity; angular rates
+    case 17: // yaw, pitch, roll; inertial acceleration without gravity; angular rates
+        return frame((ports_[0].asyncType == 16 ? "VNYBA" : "VNYIA") + ypr + three(zero, 7, 3) + gyr);
+    case 19:
+        return frame("VNIMU" + mag + acc + gyr + "," + signedFixed(s.temperature_c, 5, 1) + "," +
+                     signedFixed(101.325, 7, 3));
+    case 30: { // delta time, delta angles (deg), delta velocity (m/s) over one output interval
+        const double dth[3] = {units::radToDeg(a.gyro[0]) * dt, units::radToDeg(a.gyro[1]) * dt,
+                               units::radToDeg(a.gyro[2]) * dt};
+        const double dv[3] = {0.0, 0.0, -9.80665 * dt};
+        return frame("VNDTV," + signedFixed(dt, 9, 6) + three(dth, 9, 6) + three(dv, 9, 6));
+    }
+    default: {
+        const double v[12] = {a.ypr[0], a.ypr[1], a.ypr[2], a.mag[0],  a.mag[1],  a.mag[2],
+                              a.acc[0], a.acc[1], a.acc[2], a.gyro[0], a.gyro[1], a.gyro[2]};
         return ymrLine(v);
     }
-    return frame(b);
+    }
 }
 
 } // namespace northseek::emulators

@@ -45,14 +45,16 @@ private:
     QByteArray pending_;
 };
 
-// VectorNav ASCII (VN-100): `$VNYMR` at 40 Hz from power-up; RRG/WRG (1 model, 3 serial, 5 baud, 6 async
-// type, 7 async rate), ASY pause/resume; XOR8 or CRC16 checksums (`*XX` unchecked); `$VNERR,NN` on errors.
+// VectorNav ASCII (VN-100): `$VNYMR` at 40 Hz from power-up; RRG/WRG (0 tag, 1 model, 2 hardware revision,
+// 3 serial, 4 firmware, 5 baud, 6 async type, 7 async rate — 5-7 with an optional port —, 8 yaw/pitch/roll,
+// 9 quaternion, 27 YMR, 75-77 binary output: stored), the VN-100 async types, ASY pause/resume; XOR8 or CRC16
+// checksums (`*XX` unchecked); `$VNERR,NN` on errors.
 class VectorNavEmulator final : public GyroEmulator {
 public:
     VectorNavEmulator();
     QByteArray receive(const QByteArray& bytes) override;
     double outputRateHz() const override;
-    void setOutputRateHz(double hz) override { asyncRate_ = hz; }
+    void setOutputRateHz(double hz) override { ports_[0].asyncRate = hz; }
     QByteArray sampleLine(const GyroSampleContext& s) override;
 
     static QByteArray frame(const QByteArray& body, bool crc16 = false); // "$" body "*" checksum "\r\n"
@@ -64,11 +66,23 @@ private:
     QByteArray handleLine(const QByteArray& line);
     QByteArray error(int code) const;
 
+    QByteArray registerValue(int reg, int port) const;
+
+    struct Port { // registers 5, 6, 7 exist once per serial port; the bench's pty is port 1
+        int baud = 115200;
+        int asyncType = 14; // YMR
+        double asyncRate = 40.0;
+    };
+    struct Attitude { // the last sample's values, for register reads
+        double ypr[3] = {0, 0, 0}, q[4] = {0, 0, 0, 1}, mag[3] = {0, 0, 0}, acc[3] = {0, 0, 0},
+               gyro[3] = {0, 0, 0};
+    };
     QByteArray pending_;
-    double asyncRate_ = 40.0;
-    int asyncType_ = 14; // YMR
+    Port ports_[2];
+    Attitude last_;
     bool paused_ = false;
-    int baud_ = 115200;
+    QByteArray tag_;                                              // register 0
+    QByteArray binaryOutput_[3] = {"0,0,00", "0,0,00", "0,0,00"}; // registers 75-77
 };
 
 } // namespace northseek::emulators

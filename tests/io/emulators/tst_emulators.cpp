@@ -174,6 +174,7 @@ private slots:
     void grblOverPty();
     void grblStreamingAndGcode();
     void vectorNavOverPty();
+    void vectorNavRegistersPortsAndOutputs();
     void gyrLinesAndRate();
     void framesIgnoreTheLocale();
     void dwellMeansMatchEarthRate();
@@ -354,7 +355,7 @@ void TestEmulators::grblOverPty() {
     QVERIFY(c.line().startsWith("<Jog|MPos:"));
     QTest::qWait(100);
     c.send("?");
-    QVERIFY(c.line().contains("|FS:600,0>"));
+    QVERIFY(c.line().contains("|FS:600,0")); // WCO or Ov may follow
     c.send(QByteArray(1, char(0x85)));
     status.clear();
     for (int i = 0; i < 100 && !status.startsWith("<Idle"); ++i) {
@@ -650,6 +651,69 @@ void TestEmulators::vectorNavOverPty() {
     QVERIFY2(!c.buffer().contains("$VNYMR"), c.buffer().left(80).constData());
     QCOMPARE(ask("$VNASY,1*XX\r\n", "$VNASY"), VectorNavEmulator::frame("VNASY,1"));
     QVERIFY(ask("", "$VNYMR").startsWith("$VNYMR"));
+    bench.stop();
+}
+
+// What VectorNav's programming library and the ROS driver read and write at start-up (VN-100 user manual):
+// port-qualified serial registers, hardware revision, firmware, attitude, binary output; the VN-100's async
+// output types.
+void TestEmulators::vectorNavRegistersPortsAndOutputs() {
+    auto o = baseOptions();
+    o.gyroProtocol = QStringLiteral("vectornav");
+    o.accel = 10.0;
+    o.heading_deg = 45.0;
+    SimulatedBench bench(o);
+    QString err;
+    QVERIFY2(bench.start(&err), qPrintable(err));
+    PtyClient c(bench.gyroPath());
+    auto ask = [&](const QByteArray& cmd, const QByteArray& prefix) {
+        c.send(cmd);
+        for (int i = 0; i < 400; ++i) {
+            const QByteArray l = c.line();
+            if (l.isEmpty() || l.startsWith(prefix))
+                return l;
+        }
+        return QByteArray();
+    };
+    auto vn = [](const char* body) { return VectorNavEmulator::frame(body); };
+    QVERIFY(ask("", "$VNYMR").startsWith("$VNYMR,+045.000,")); // a sample has been made
+    QCOMPARE(ask("$VNRRG,05,1*XX\r\n", "$VNRRG"), vn("VNRRG,05,115200,1"));
+    QCOMPARE(ask("$VNWRG,07,20,1*XX\r\n", "$VNWRG"), vn("VNWRG,07,20,1"));
+    QCOMPARE(ask("$VNRRG,07*XX\r\n", "$VNRRG"), vn("VNRRG,07,20")); // port 1 is this port
+    QCOMPARE(ask("$VNWRG,07,50,2*XX\r\n", "$VNWRG"), vn("VNWRG,07,50,2"));
+    QCOMPARE(ask("$VNRRG,07,2*XX\r\n", "$VNRRG"), vn("VNRRG,07,50,2"));
+    QCOMPARE(ask("$VNRRG,07*XX\r\n", "$VNRRG"), vn("VNRRG,07,20"));
+    QCOMPARE(ask("$VNRRG,05,3*XX\r\n", "$VNERR"), vn("VNERR,07"));
+    QCOMPARE(ask("$VNRRG,01,1*XX\r\n", "$VNERR"), vn("VNERR,06"));
+    QCOMPARE(ask("$VNRRG,02*XX\r\n", "$VNRRG"), vn("VNRRG,02,2"));
+    QCOMPARE(ask("$VNRRG,04*XX\r\n", "$VNRRG"), vn("VNRRG,04,2.1.0.0"));
+    QCOMPARE(ask("$VNRRG,08*XX\r\n", "$VNRRG"), vn("VNRRG,08,+045.000,+000.000,+000.000"));
+    QCOMPARE(ask("$VNRRG,09*XX\r\n", "$VNRRG"), vn("VNRRG,09,+0.000000,+0.000000,+0.382683,+0.923880"));
+    QCOMPARE(ask("$VNWRG,01,X*XX\r\n", "$VNERR"), vn("VNERR,09"));
+    QCOMPARE(ask("$VNRRG,75*XX\r\n", "$VNRRG"), vn("VNRRG,75,0,0,00"));
+    QCOMPARE(ask("$VNWRG,75,2,4,01,0029*XX\r\n", "$VNWRG"), vn("VNWRG,75,2,4,01,0029"));
+    QCOMPARE(ask("$VNRRG,75*XX\r\n", "$VNRRG"), vn("VNRRG,75,2,4,01,0029"));
+    QCOMPARE(ask("$VNWRG,75,2,4,03,0029*XX\r\n", "$VNERR"), vn("VNERR,05")); // two groups, one field
+    QCOMPARE(ask("$VNWRG,00,bench*XX\r\n", "$VNWRG"), vn("VNWRG,00,bench"));
+    QCOMPARE(ask("$VNRRG,00*XX\r\n", "$VNRRG"), vn("VNRRG,00,bench"));
+    // Async output types of a VN-100 (register 6); the VN-200/300 INS outputs are refused.
+    QCOMPARE(ask("$VNWRG,06,22*XX\r\n", "$VNERR"), vn("VNERR,07"));
+    const QList<QPair<QByteArray, int>> types = {{"1", 3},  {"2", 4},   {"8", 13}, {"10", 3},
+                                                 {"11", 3}, {"12", 3},  {"13", 9}, {"16", 9},
+                                                 {"17", 9}, {"19", 11}, {"30", 7}, {"14", 12}};
+    const QList<QByteArray> names = {"VNYPR", "VNQTN", "VNQMR", "VNMAG", "VNACC", "VNGYR",
+                                     "VNMAR", "VNYBA", "VNYIA", "VNIMU", "VNDTV", "VNYMR"};
+    for (int i = 0; i < types.size(); ++i) {
+        QCOMPARE(ask("$VNWRG,06," + types[i].first + "*XX\r\n", "$VNWRG"), vn("VNWRG,06," + types[i].first));
+        const QByteArray l = ask("", "$" + names[i]);
+        QVERIFY2(!l.isEmpty(), names[i].constData());
+        const int star = l.lastIndexOf('*');
+        QCOMPARE(l.mid(star + 1, 2),
+                 QByteArray::fromStdString(codecs::hex(codecs::xor8(l.mid(1, star - 1).toStdString()), 2)));
+        QCOMPARE(int(l.left(star).count(',')), types[i].second);
+    }
+    QVERIFY(ask("$VNWRG,06,2*XX\r\n", "$VNWRG").startsWith("$VNWRG"));
+    QVERIFY(ask("", "$VNQTN").startsWith("$VNQTN,+0.000000,+0.000000,+0.382683,+0.923880*"));
     bench.stop();
 }
 
