@@ -171,6 +171,8 @@ int runRun(const QStringList& args) {
     QObject::connect(&exp, &experiment::Experiment::eventRaised, [quiet, &gapLines](const stream::Event& e) {
         if (quiet || !(e.isProblem() || e.kind == stream::EventKind::Recovery))
             return;
+        if (e.kind == stream::EventKind::Error && e.message.startsWith(QLatin1String("cannot record:")))
+            return; // said once, as the last line (StorageError)
         if (e.kind == stream::EventKind::Fault && e.message.startsWith(QLatin1String("gyro data gap")) &&
             ++gapLines > kGapLines) {
             if (gapLines == kGapLines + 1)
@@ -208,7 +210,7 @@ int runRun(const QStringList& args) {
                      });
     QString error;
     if (!exp.start(&error))
-        return fail(kCmd, error, sim ? Failure : DeviceError);
+        return fail(kCmd, error, !exp.storageError().isEmpty() ? StorageError : sim ? Failure : DeviceError);
     if (!quiet)
         printErr(QStringLiteral("run: recording to %1").arg(exp.sessionDir()));
     if (!exp.isFinished())
@@ -232,6 +234,11 @@ int runRun(const QStringList& args) {
                         .arg(QString::fromStdString(r.method));
         printOut(text);
     }
+    if (const QString storage = exp.storageError(); !storage.isEmpty())
+        return fail(kCmd,
+                    QStringLiteral("cannot record: %1; what was written is kept in %2")
+                        .arg(storage, exp.sessionDir()),
+                    StorageError);
     switch (end) {
     case experiment::Sequencer::State::Done:
         if (c.plan.scheme != experiment::Scheme::Static && !exp.result().valid)
@@ -242,7 +249,7 @@ int runRun(const QStringList& args) {
         return Ok;
     case experiment::Sequencer::State::Aborted:
         fail(kCmd, QStringLiteral("%1; the session is kept in %2").arg(message, exp.sessionDir()), Failure);
-        return 130; // the shell's code for "ended by SIGINT"
+        return Interrupted;
     default:
         return fail(kCmd, QStringLiteral("%1 (session kept in %2)").arg(message, exp.sessionDir()),
                     DeviceError);

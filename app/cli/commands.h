@@ -5,7 +5,17 @@
 
 namespace northseek::cli {
 
-enum ExitCode : int { Ok = 0, Failure = 1, UsageError = 2, BadInput = 3, DeviceError = 4 };
+// 130: `run` stopped by SIGINT/SIGTERM (the shell's code for "ended by SIGINT"). README "Command line" lists
+// them.
+enum ExitCode : int {
+    Ok = 0,
+    Failure = 1, // an internal failure none of the others describes
+    UsageError = 2,
+    BadInput = 3,
+    DeviceError = 4,
+    StorageError = 5, // the session folder could not be created or written (full disk, EIO, permission)
+    Interrupted = 130
+};
 
 int runAllan(const QStringList& args);
 int runAnalyze(const QStringList& args);

@@ -10,6 +10,7 @@
 
 #include <QDir>
 #include <QJsonArray>
+#include <QTimer>
 
 namespace northseek::experiment {
 
@@ -61,6 +62,9 @@ QJsonObject Experiment::sessionJson() const {
 }
 bool Experiment::isFinished() const {
     return d->finished;
+}
+QString Experiment::storageError() const {
+    return d->storageError;
 }
 
 QJsonObject Experiment::resultJson() const {
@@ -164,8 +168,10 @@ bool Experiment::start(QString* error) {
         !c.sessionDir.isEmpty()
             ? c.sessionDir
             : recording::newSessionDirName(c.outDir.isEmpty() ? QStringLiteral(".") : c.outDir);
-    if (!d->writer.open(dir, d->session, samplesMetadata(c, d->session), &e))
+    if (!d->writer.open(dir, d->session, samplesMetadata(c, d->session), &e)) {
+        d->storageError = e;
         return failWith(e);
+    }
 
     Sequencer::Options so;
     so.reconnectTimeoutS = c.reconnectTimeoutS;
@@ -181,6 +187,17 @@ bool Experiment::start(QString* error) {
     connect(seq, &Sequencer::samplesReady, this, [this](const QVector<Sample>& s) {
         d->writer.append(s);
         emit samplesReady(s);
+        // The writer thread reports a failed write (full disk, EIO) within its 250 ms: stop the run then,
+        // from the event loop (not inside the sequencer's emit).
+        if (d->storageError.isEmpty()) {
+            if (const QString werr = d->writer.error(); !werr.isEmpty()) {
+                d->storageError = werr;
+                QTimer::singleShot(0, seq_.get(), [this] {
+                    if (seq_ && !seq_->isFinished())
+                        seq_->fail(QStringLiteral("cannot record: %1").arg(d->storageError));
+                });
+            }
+        }
     });
     connect(seq, &Sequencer::eventRaised, this, [this](const stream::Event& ev) {
         d->writer.append(ev);
@@ -225,8 +242,11 @@ void Experiment::finish(Sequencer::State st, const QString& message) {
     d->gyro->stop();
     d->table->stop();
     QString werr;
-    if (!d->writer.close(&werr))
-        werr = QStringLiteral("recording: %1").arg(werr);
+    if (!d->writer.close(&werr)) {
+        if (d->storageError.isEmpty())
+            d->storageError = werr;
+        werr = QStringLiteral("cannot record: %1").arg(werr);
+    }
     d->gyro->close();
     d->table->close();
     if (d->bench)

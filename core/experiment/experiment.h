@@ -82,6 +82,9 @@ public:
     QJsonObject resultJson() const;  // the `analyze` JSON of result() plus "session_dir" and "state"
     QJsonObject sessionJson() const; // what session.json holds now
     bool isFinished() const;
+    // Why the session could not be created or written ("…/samples.csv: No space left on device"); empty
+    // while all is well. A write error stops the run (failed): what was written stays readable.
+    QString storageError() const;
 
 signals:
     void deviceStateChanged(const QString& device, northseek::io::DeviceState state, const QString& detail);

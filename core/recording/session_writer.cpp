@@ -6,15 +6,19 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QJsonDocument>
-#include <QSaveFile>
 
+#include <cerrno>
 #include <charconv>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
+#include <cstring>
+#include <fcntl.h>
 #include <mutex>
 #include <optional>
+#include <sys/stat.h>
 #include <thread>
+#include <unistd.h>
 
 namespace northseek::recording {
 
@@ -46,29 +50,103 @@ void appendCsvText(QByteArray& out, const QString& text) {
     }
 }
 
-// Writes the whole buffer; one syscall in the usual case (QFile opened Unbuffered).
-bool writeAll(QFile& f, const QByteArray& bytes, QString* error) {
+QString systemReason(int err) {
+    return QString::fromLocal8Bit(std::strerror(err));
+}
+
+// Writes the whole buffer; one syscall in the usual case. A write that fails part-way (ENOSPC, EIO, EFBIG)
+// is cut back to its last complete row, so the file never ends in a torn row: every row written stays
+// complete and readable (and nothing more is appended after the first error). *rows: the complete rows that
+// stayed.
+bool writeAll(QFile& f, const QByteArray& bytes, QString* error, qint64* rows = nullptr) {
+    const int fd = f.handle();
+    const off_t start = ::lseek(fd, 0, SEEK_END);
     qint64 done = 0;
     while (done < bytes.size()) {
-        const qint64 n = f.write(bytes.constData() + done, bytes.size() - done);
+        const ssize_t n = ::write(fd, bytes.constData() + done, static_cast<size_t>(bytes.size() - done));
+        if (n < 0 && errno == EINTR)
+            continue;
         if (n <= 0) {
-            *error = QStringLiteral("%1: %2").arg(QFileInfo(f.fileName()).fileName(), f.errorString());
+            const int err = n < 0 ? errno : ENOSPC; // write(2) returning 0 for a non-empty buffer: no room
+            *error = QStringLiteral("%1: %2").arg(f.fileName(), systemReason(err));
+            const qsizetype keep = done > 0 ? bytes.lastIndexOf('\n', done - 1) + 1 : 0;
+            if (start >= 0 && keep < done && ::ftruncate(fd, start + keep) != 0) {
+                // Cannot cut it back: the readers still drop an unterminated last line.
+            }
+            if (rows)
+                *rows = keep > 0 ? bytes.left(keep).count('\n') : 0;
             return false;
         }
         done += n;
     }
+    if (rows)
+        *rows = bytes.count('\n');
     return true;
 }
 
+// session.json replaced atomically: written to a temporary file in the same folder, flushed to disk, then
+// renamed over the old one. Any error (a full disk, EIO) removes the temporary file and leaves the previous
+// session.json as it was: never a partial or empty one.
 bool saveJson(const QString& path, const QJsonObject& json, QString* error) {
-    QSaveFile f(path);
-    if (!f.open(QIODevice::WriteOnly)) {
-        *error = QStringLiteral("%1: %2").arg(path, f.errorString());
+    const QByteArray bytes = QJsonDocument(json).toJson(QJsonDocument::Indented);
+    const QByteArray target = QFile::encodeName(path);
+    const QByteArray tmp = target + ".tmp";
+    auto failWith = [&](int err, int fd) {
+        *error = QStringLiteral("%1: %2").arg(path, systemReason(err));
+        if (fd >= 0)
+            ::close(fd);
+        ::unlink(tmp.constData());
         return false;
+    };
+    const int fd = ::open(tmp.constData(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    if (fd < 0)
+        return failWith(errno, -1);
+    qint64 done = 0;
+    while (done < bytes.size()) {
+        const ssize_t n = ::write(fd, bytes.constData() + done, static_cast<size_t>(bytes.size() - done));
+        if (n < 0 && errno == EINTR)
+            continue;
+        if (n <= 0)
+            return failWith(n < 0 ? errno : ENOSPC, fd);
+        done += n;
     }
-    f.write(QJsonDocument(json).toJson(QJsonDocument::Indented));
-    if (!f.commit()) {
-        *error = QStringLiteral("%1: %2").arg(path, f.errorString());
+    if (::fsync(fd) != 0)
+        return failWith(errno, fd);
+    if (::close(fd) != 0)
+        return failWith(errno, -1);
+    if (::rename(tmp.constData(), target.constData()) != 0)
+        return failWith(errno, -1);
+    return true;
+}
+
+// mkdir -p that says why it could not: the first existing ancestor that is not a folder, or the system's
+// reason (permission denied, read-only file system, no space) for the component that failed.
+bool makeFolder(const QString& dir, QString* error) {
+    const QString abs = QFileInfo(dir).absoluteFilePath();
+    QStringList missing;
+    QString p = abs;
+    for (;;) {
+        const QFileInfo fi(p);
+        if (fi.exists() || fi.isSymLink()) {
+            if (!fi.isDir()) {
+                *error = QStringLiteral("cannot create session folder %1: %2 is not a folder").arg(dir, p);
+                return false;
+            }
+            break;
+        }
+        missing.prepend(p);
+        const QString parent = fi.absolutePath();
+        if (parent == p)
+            break;
+        p = parent;
+    }
+    for (const QString& m : missing)
+        if (::mkdir(QFile::encodeName(m).constData(), 0755) != 0 && errno != EEXIST) {
+            *error = QStringLiteral("cannot create session folder %1: %2").arg(dir, systemReason(errno));
+            return false;
+        }
+    if (::access(QFile::encodeName(abs).constData(), W_OK | X_OK) != 0) {
+        *error = QStringLiteral("cannot write in session folder %1: %2").arg(dir, systemReason(errno));
         return false;
     }
     return true;
@@ -123,6 +201,11 @@ struct SessionWriter::Impl {
     QString firstError;
     SessionWriterStats stats;
 
+    bool failed() const {
+        std::lock_guard<std::mutex> lock(mutex);
+        return !firstError.isEmpty();
+    }
+
     void setError(const QString& e) {
         std::lock_guard<std::mutex> lock(mutex);
         if (firstError.isEmpty())
@@ -141,22 +224,32 @@ struct SessionWriter::Impl {
             session.swap(pendingSession);
         }
         QString error;
-        if (!s.empty()) {
+        {
+            // After the first error nothing more is written: the files end where the error struck, with
+            // complete rows, and session.json keeps the last state that could be written.
+            std::lock_guard<std::mutex> lock(mutex);
+            // The final state is still tried once: it may fit where rows did not.
+            if (!firstError.isEmpty() && !(session && stopping))
+                return;
+        }
+        if (!s.empty() && !failed()) {
             QByteArray bytes;
             bytes.reserve(static_cast<qsizetype>(s.size()) * 56);
             for (const Sample& x : s) {
                 appendSampleRow(bytes, x);
                 bytes.append('\n');
             }
-            if (writeAll(samples, bytes, &error)) {
+            qint64 rows = 0;
+            const bool ok = writeAll(samples, bytes, &error, &rows);
+            {
                 std::lock_guard<std::mutex> lock(mutex);
-                stats.samples += static_cast<qint64>(s.size());
+                stats.samples += rows;
                 ++stats.writes;
-            } else {
-                setError(error);
             }
+            if (!ok)
+                setError(error);
         }
-        if (!e.empty()) {
+        if (!e.empty() && !failed()) {
             QByteArray bytes;
             for (const auto& x : e) {
                 appendEventRow(bytes, x);
@@ -220,9 +313,9 @@ bool SessionWriter::open(const QString& dir, const QJsonObject& session,
     QDir qdir(dir);
     if (qdir.exists(QLatin1String(kSamplesCsv)) || qdir.exists(QLatin1String(kSessionJson)))
         return failWith(QStringLiteral("%1 already holds a session; choose a new folder").arg(dir));
-    if (!QDir().mkpath(dir))
-        return failWith(QStringLiteral("cannot create session folder %1").arg(dir));
     QString e;
+    if (!makeFolder(dir, &e))
+        return failWith(e);
     if (!saveJson(qdir.filePath(QLatin1String(kSessionJson)), session, &e))
         return failWith(e);
 

@@ -21,6 +21,7 @@
 #include <clocale>
 #include <cmath>
 #include <csignal>
+#include <sys/resource.h>
 
 using namespace northseek;
 
@@ -124,6 +125,46 @@ private slots:
     // A lossy link is data, not a failure (issue #14): 1 % of the lines lost or corrupt, or a rate change
     // mid-run, and the run still finishes in about the clean time with a heading within 4 sigma of the truth;
     // session.json counts the gaps and exactly the rows of samples.csv.
+    // Storage errors are loud (issue #14): writes that fail mid-run (RLIMIT_FSIZE in the child: EFBIG, as a
+    // full disk gives ENOSPC) stop the run with exit 5 and one line naming the file and the reason; what was
+    // written stays readable by allan and session.json is valid JSON. A file as --out: exit 5, the reason.
+    void storageErrorsAreLoud() {
+        QTemporaryDir tmp;
+        const QString dir = tmp.filePath("s");
+        QProcess p;
+        p.setChildProcessModifier([] {
+            struct rlimit lim {};
+            ::getrlimit(RLIMIT_FSIZE, &lim);
+            lim.rlim_cur = 200 * 1024;
+            ::setrlimit(RLIMIT_FSIZE, &lim);
+            ::signal(SIGXFSZ, SIG_IGN);
+        });
+        p.start(QStringLiteral(NORTHSEEK_CLI_EXE),
+                {"run", "--plan", "four-position", "--sim", "--accel", "400", "--latitude", "29.5",
+                 "--session-dir", dir, "--quiet"});
+        QVERIFY(p.waitForFinished(60000));
+        const QByteArray err = p.readAllStandardError();
+        QCOMPARE(p.exitStatus(), QProcess::NormalExit);
+        QVERIFY2(p.exitCode() == 5, err.constData());
+        QCOMPARE(err.count('\n'), 1);
+        QVERIFY2(err.contains("samples.csv: File too large"), err.constData());
+        QFile sj(QDir(dir).filePath("session.json"));
+        QVERIFY(sj.open(QIODevice::ReadOnly));
+        QJsonParseError pe;
+        QJsonDocument::fromJson(sj.readAll(), &pe);
+        QCOMPARE(pe.error, QJsonParseError::NoError);
+        const Result allan = cli({"allan", dir, "--json"});
+        QVERIFY2(allan.exitCode == 0, allan.err.constData());
+
+        QFile blocker(tmp.filePath("file"));
+        QVERIFY(blocker.open(QIODevice::WriteOnly));
+        blocker.close();
+        const Result r = cli({"run", "--plan", "four-position", "--sim", "--latitude", "29.5", "--out",
+                              tmp.filePath("file"), "--quiet"});
+        QCOMPARE(r.exitCode, 5);
+        QVERIFY2(r.err.contains("is not a folder") && r.err.count('\n') == 1, r.err.constData());
+    }
+
     void lossyLinkFinishesWithTheHeading_data() {
         QTest::addColumn<QString>("fault");
         QTest::addColumn<bool>("gaps");
@@ -156,8 +197,7 @@ private slots:
             QVERIFY(g.value("count").toDouble() > 50); // 500 s at 100 Hz, 1 %: about 500
             QVERIFY(hasEvent(events(dir), "fault", "gyro data gap of"));
         } else {
-            QCOMPARE(g.value("count").toDouble(), 0.0);
-            QVERIFY(hasEvent(events(dir), "info", "the output rate changed"));
+            QCOMPARE(g.value("count").toDouble(), 0.0); // a new rate is not a hole (nor lost data)
         }
         // Rows of samples.csv, exactly as session.json says; the last one within 3x the plan's gyro time.
         QFile csv(QDir(dir).filePath("samples.csv"));

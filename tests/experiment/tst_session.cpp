@@ -4,17 +4,26 @@
 #include "core/recording/session_writer.h"
 
 #include <QDir>
+#include <QElapsedTimer>
 #include <QFile>
+#include <QFileInfo>
 #include <QJsonDocument>
+#include <QJsonObject>
 #include <QProcess>
 #include <QRandomGenerator>
 #include <QTemporaryDir>
+#include <QThread>
 #include <QtTest>
 
+#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <csignal>
+#include <cstring>
 #include <random>
+#include <sys/mount.h>
+#include <sys/resource.h>
+#include <unistd.h>
 
 using namespace northseek;
 using namespace northseek::recording;
@@ -76,6 +85,70 @@ Table readSamples(const QString& path) {
 
 bool sameBits(double a, double b) {
     return (std::isnan(a) && std::isnan(b)) || a == b;
+}
+
+// Records synthetic rows into `dir` until the writer reports a failed write (or 20 s pass), then closes with
+// a final "failed" session.json, and checks what a full disk must leave: the error names the file and the
+// system's reason, samples.csv ends with a complete row and reads back strictly, session.json is valid JSON
+// (the final state, or the last one that fitted), and its "samples" equals the rows of samples.csv.
+void fillAndCheck(const QString& dir, const QString& reason) {
+    SessionWriter w;
+    QString error;
+    QVERIFY2(w.open(dir, QJsonObject{{"state", "running"}}, {{"latitude_deg", "29.5"}}, &error),
+             qPrintable(error));
+    QElapsedTimer clock;
+    clock.start();
+    std::uint64_t seq = 0;
+    while (w.error().isEmpty() && clock.elapsed() < 20000) {
+        QVector<Sample> batch;
+        for (int i = 0; i < 2000; ++i, ++seq) {
+            Sample x;
+            x.seq = seq;
+            x.t_s = static_cast<double>(seq) * 1e-3;
+            x.rate_dps = 1e-3 * std::sin(static_cast<double>(seq));
+            x.table_deg = 90.0;
+            x.temp_c = 25.0;
+            x.phase = Phase::Dwell;
+            x.position = 1;
+            batch.append(x);
+        }
+        w.append(batch);
+        w.updateSession(QJsonObject{{"state", "running"}, {"pad", QString(200, QLatin1Char('x'))}});
+        QThread::msleep(20);
+    }
+    QVERIFY2(!w.error().isEmpty(), "the writes never failed");
+    QVERIFY2(w.error().contains(QDir(dir).filePath(kSamplesCsv)) || w.error().contains(kSessionJson) ||
+                 w.error().contains(kEventsCsv),
+             qPrintable(w.error()));
+    QVERIFY2(w.error().contains(reason), qPrintable(w.error()));
+    w.updateSession(QJsonObject{{"state", "failed"}, {"message", w.error()}});
+    QVERIFY(!w.close(&error));
+    QVERIFY2(error.contains(reason), qPrintable(error));
+
+    Table t;
+    try {
+        t = readSamples(QDir(dir).filePath(kSamplesCsv));
+    } catch (const std::exception& e) {
+        QFAIL(e.what());
+    }
+    QVERIFY(t.lastLineComplete); // no torn last row
+    QVERIFY(t.rows.size() > 100);
+    for (size_t i = 0; i < t.rows.size(); ++i)
+        QCOMPARE(t.rows[i].t_s, static_cast<double>(i) * 1e-3);
+    QFile sj(QDir(dir).filePath(kSessionJson));
+    QVERIFY(sj.open(QIODevice::ReadOnly));
+    QJsonParseError pe;
+    const QJsonObject session = QJsonDocument::fromJson(sj.readAll(), &pe).object();
+    QVERIFY2(pe.error == QJsonParseError::NoError && !session.isEmpty(), qPrintable(pe.errorString()));
+    const QString state = session.value("state").toString();
+    QVERIFY2(state == "failed" || state == "running", qPrintable(state));
+    if (session.contains("samples"))
+        QVERIFY(static_cast<qint64>(session.value("samples").toDouble()) <=
+                static_cast<qint64>(t.rows.size()));
+    if (state == "failed")
+        QCOMPARE(static_cast<qint64>(session.value("samples").toDouble()),
+                 static_cast<qint64>(t.rows.size()));
+    QVERIFY(!QFileInfo::exists(QDir(dir).filePath("session.json.tmp")));
 }
 
 } // namespace
@@ -235,6 +308,64 @@ private slots:
         SessionWriter bad;
         QVERIFY(!bad.open(tmp.filePath("file/sub"), QJsonObject{}, {}, &error));
         QVERIFY2(error.contains("cannot create session folder"), qPrintable(error));
+    }
+
+    // A disk that fills mid-run (a 256 kB tmpfs, mounted and removed by the test; root only, as CI runs
+    // it: without root the file-size limit below fails the writes instead).
+    void fullDiskKeepsWhatWasWritten() {
+        if (::geteuid() != 0) {
+            qInfo("not root: a tmpfs cannot be mounted; fileSizeLimitKeepsWhatWasWritten fails the writes");
+            fileSizeLimitKeepsWhatWasWritten();
+            return;
+        }
+        QTemporaryDir tmp;
+        const QByteArray mnt = QFile::encodeName(tmp.filePath("full"));
+        QVERIFY(QDir().mkpath(tmp.filePath("full")));
+        QVERIFY2(::mount("tmpfs", mnt.constData(), "tmpfs", 0, "size=256k") == 0, std::strerror(errno));
+        struct Unmount {
+            QByteArray path;
+            ~Unmount() { ::umount2(path.constData(), MNT_DETACH); }
+        } unmount{mnt};
+        fillAndCheck(tmp.filePath("full/session"), QStringLiteral("No space left on device"));
+    }
+
+    // The same with RLIMIT_FSIZE (writes past 256 kB fail with EFBIG), which needs no privileges.
+    void fileSizeLimitKeepsWhatWasWritten() {
+        QTemporaryDir tmp;
+        struct rlimit old {};
+        QVERIFY(::getrlimit(RLIMIT_FSIZE, &old) == 0);
+        const auto oldHandler = std::signal(SIGXFSZ, SIG_IGN); // EFBIG instead of the signal
+        struct rlimit lim = old;
+        lim.rlim_cur = 256 * 1024;
+        QVERIFY(::setrlimit(RLIMIT_FSIZE, &lim) == 0);
+        struct Restore {
+            struct rlimit lim;
+            void (*handler)(int);
+            ~Restore() {
+                ::setrlimit(RLIMIT_FSIZE, &lim);
+                std::signal(SIGXFSZ, handler);
+            }
+        } restore{old, oldHandler};
+        fillAndCheck(tmp.filePath("limited"), QStringLiteral("File too large"));
+    }
+
+    // Why the session folder cannot be made: a file in the way, a folder without write permission.
+    void folderErrorsNameTheReason() {
+        QTemporaryDir tmp;
+        QFile blocker(tmp.filePath("file"));
+        QVERIFY(blocker.open(QIODevice::WriteOnly));
+        blocker.close();
+        SessionWriter w;
+        QString error;
+        QVERIFY(!w.open(tmp.filePath("file/sub"), QJsonObject{}, {}, &error));
+        QVERIFY2(error.contains("is not a folder") && error.contains(tmp.filePath("file")),
+                 qPrintable(error));
+        if (::geteuid() != 0) { // root may write anywhere
+            QVERIFY(QDir().mkpath(tmp.filePath("ro")));
+            QVERIFY(QFile::setPermissions(tmp.filePath("ro"), QFile::ReadOwner | QFile::ExeOwner));
+            QVERIFY(!w.open(tmp.filePath("ro/s"), QJsonObject{}, {}, &error));
+            QVERIFY2(error.contains("Permission denied"), qPrintable(error));
+        }
     }
 
     // The writer thread hands what was queued to the kernel within its 250 ms period, at 1 kHz and well
