@@ -21,6 +21,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 namespace northseek::allan {
@@ -75,10 +76,59 @@ Solve solveSubset(const Eigen::MatrixXd& a, const Eigen::VectorXd& y, const Eige
     return s;
 }
 
-Solve nnls(const Eigen::MatrixXd& a, const Eigen::VectorXd& y, const Eigen::VectorXd& sigma) {
+// solveSubset with upper bounds: a coefficient above its bound is fixed there (its column moved to the
+// right-hand side) and the rest re-solved, until none exceeds its bound.
+Solve solveBounded(const Eigen::MatrixXd& a, const Eigen::VectorXd& y, const Eigen::VectorXd& sigma,
+                   unsigned mask, const std::array<double, termCount>& bound,
+                   std::array<bool, termCount>& fixedOut) {
+    std::array<bool, termCount> fixed{};
+    Solve s;
+    for (int pass = 0; pass <= termCount; ++pass) {
+        Eigen::VectorXd rhs = y;
+        unsigned freeMask = mask;
+        for (int n = 0; n < termCount; ++n)
+            if (fixed[static_cast<std::size_t>(n)]) {
+                rhs -= a.col(n) * bound[static_cast<std::size_t>(n)];
+                freeMask &= ~(1u << n);
+            }
+        if (freeMask == 0) {
+            s = Solve{};
+            s.ok = true;
+        } else {
+            s = solveSubset(a, rhs, sigma, freeMask);
+        }
+        if (!s.ok)
+            return s;
+        bool changed = false;
+        for (int n = 0; n < termCount; ++n) {
+            const auto k = static_cast<std::size_t>(n);
+            if (fixed[k]) {
+                s.c[k] = bound[k];
+                s.active[k] = true;
+            } else if (s.active[k] && s.c[k] > bound[k]) {
+                fixed[k] = true;
+                changed = true;
+            }
+        }
+        if (!changed)
+            break;
+    }
+    Eigen::VectorXd cv(termCount);
+    for (int n = 0; n < termCount; ++n)
+        cv(n) = s.c[static_cast<std::size_t>(n)];
+    s.chi2 = ((a * cv - y).cwiseQuotient(sigma)).squaredNorm();
+    fixedOut = fixed;
+    return s;
+}
+
+Solve nnls(const Eigen::MatrixXd& a, const Eigen::VectorXd& y, const Eigen::VectorXd& sigma,
+           const std::array<double, termCount>& bound, std::array<bool, termCount>& atBound) {
     Solve best;
     for (unsigned mask = 1; mask < (1u << termCount); ++mask) {
-        Solve s = solveSubset(a, y, sigma, mask);
+        std::array<bool, termCount> fixed{};
+        Solve s = solveBounded(a, y, sigma, mask, bound, fixed);
+        if (s.ok && s.chi2 < best.chi2 * (1.0 - 1e-12))
+            atBound = fixed;
         // Prefer fewer terms when chi2 is equal to rounding (a zero coefficient is not a term).
         if (s.ok && s.chi2 < best.chi2 * (1.0 - 1e-12))
             best = s;
@@ -227,13 +277,38 @@ NoiseFit fitNoiseModel(const AllanCurve& curve, const FitOptions& options) {
             "the IEEE 952 model is defined for the Allan variance: fit an oadev, adev or totdev curve";
         return fit;
     }
-    std::vector<double> tau, avar, edf;
+    std::vector<double> tau, avar, edf, avarHigh;
     for (std::size_t i = 0; i < curve.tau.size(); ++i) {
         const double e = i < curve.edf.size() ? curve.edf[i] : 0.0;
         if (curve.dev[i] > 0.0 && std::isfinite(curve.dev[i]) && e >= options.minEdf) {
             tau.push_back(curve.tau[i]);
             avar.push_back(curve.dev[i] * curve.dev[i]);
             edf.push_back(e);
+            // The point's upper confidence bound (its chi-square interval; else one edf sigma above).
+            const double hi =
+                i < curve.ciHigh.size() && curve.ciHigh[i] > curve.dev[i] ? curve.ciHigh[i] : 0.0;
+            avarHigh.push_back(hi > 0.0 ? hi * hi : avar.back() * (1.0 + std::sqrt(2.0 / e)));
+        }
+    }
+    // The fit range. An on-chip anti-alias / decimation filter averages the shortest clusters, so there the
+    // curve falls more slowly than the white-noise tau^-1/2 (sigma sqrt(tau) rises), which no IEEE 952 term
+    // does at short tau (quantization is steeper, white is -1/2): leave those leading points out, up to the
+    // first pair with a local slope of -0.475 or steeper (a one-pole filter of time constant T gives about
+    // -1/2 + 0.75 T / tau: within 0.025 of white from tau = 30 T on), if that comes in the first half of the
+    // curve. Their
+    // edf is the largest of the curve, so left in they would bend the whole fit.
+    if (options.trimFilteredShortTaus) {
+        std::size_t first = 0;
+        const std::size_t half = tau.size() / 2;
+        while (first + 1 < tau.size() && first < half &&
+               std::log(avar[first + 1] / avar[first]) / (2.0 * std::log(tau[first + 1] / tau[first])) >
+                   -0.475)
+            ++first;
+        if (first > 0 && first < half) {
+            fit.excludedShortTaus = static_cast<int>(first);
+            fit.excludedBelowTauS = tau[first];
+            for (auto* v : {&tau, &avar, &edf, &avarHigh})
+                v->erase(v->begin(), v->begin() + static_cast<long>(first));
         }
     }
     const Eigen::Index p = static_cast<Eigen::Index>(tau.size());
@@ -251,9 +326,21 @@ NoiseFit fitNoiseModel(const AllanCurve& curve, const FitOptions& options) {
         y(i) = avar[static_cast<std::size_t>(i)];
         sigma(i) = y(i) * std::sqrt(2.0 / edf[static_cast<std::size_t>(i)]);
     }
+    // C_n tau_i^n <= AVAR_i for every point (the other terms are non-negative), at the point's upper bound.
+    // Held for the long-tau terms B, K, R only: a short-tau filter lowers the first points below every
+    // power law (a negative, tau^-2-like deficit of about 1.5 N^2 T / tau^2 for a one-pole low-pass of time
+    // constant T), so there the premise fails and a bound on Q or N would pull them down with it.
+    std::array<double, termCount> bound;
+    for (int n = 0; n < termCount; ++n) {
+        double b = std::numeric_limits<double>::infinity();
+        for (Eigen::Index i = 0; i < p && n >= BiasInstability; ++i)
+            b = std::min(b, avarHigh[static_cast<std::size_t>(i)] / a(i, n));
+        bound[static_cast<std::size_t>(n)] = b;
+    }
+    std::array<bool, termCount> atBound{};
     Solve s;
     for (int iter = 0; iter < 6; ++iter) {
-        s = nnls(a, y, sigma);
+        s = nnls(a, y, sigma, bound, atBound);
         if (!s.ok)
             break;
         Eigen::VectorXd cv(termCount);
@@ -321,10 +408,26 @@ NoiseFit fitNoiseModel(const AllanCurve& curve, const FitOptions& options) {
         const auto idx = static_cast<Eigen::Index>(std::find(cols.begin(), cols.end(), n) - cols.begin());
         fit.cSigma[static_cast<std::size_t>(n)] = std::sqrt(std::max(0.0, cc(idx, idx)));
     }
+    // Model error: chi2/dof beyond its 99 % bound (1 + 2.326 sqrt(2 / dof)) means the five terms do not
+    // describe the curve within its noise; the terms are then known only to within that misfit, so every
+    // sigma is widened by sqrt(chi2/dof) (the usual scale-factor rule, e.g. Birge ratio / PDG).
+    fit.atBound = atBound;
+    const int dof = static_cast<int>(p) - activeCount;
+    if (dof > 0 && fit.chi2PerDof > 1.0 + 2.326 * std::sqrt(2.0 / dof)) {
+        fit.sigmaWidening = std::sqrt(fit.chi2PerDof);
+        for (double& v : fit.cSigma)
+            v *= fit.sigmaWidening;
+        fit.quality = "widened";
+    } else {
+        fit.quality = "good";
+    }
     for (int n = 0; n < termCount; ++n) {
         const auto k = static_cast<std::size_t>(n);
         setField(fit.model, n, termValue(n, fit.c[k]));
         setField(fit.sigma, n, termSigma(n, fit.c[k], fit.cSigma[k]));
+        fit.resolved[k] = fit.c[k] >= 2.0 * fit.cSigma[k] && fit.c[k] > 0.0;
+        const double limit = atBound[k] ? bound[k] : fit.c[k] + 2.0 * fit.cSigma[k];
+        setField(fit.upperLimit, n, fit.resolved[k] ? 0.0 : termValue(n, limit));
     }
 
     fit.tau = curve.tau;
@@ -364,6 +467,27 @@ NoiseFit fitNoiseModel(const AllanCurve& curve, const FitOptions& options) {
         fit.readB.tau_s = curve.tau[iMin];
     }
     fit.message = "fitted " + std::to_string(p) + " points";
+    if (fit.excludedShortTaus > 0) {
+        char buf[200];
+        std::snprintf(buf, sizeof buf,
+                      "; %d points below tau = %.3g s excluded (flatter than white noise: on-chip filtering)",
+                      fit.excludedShortTaus, fit.excludedBelowTauS);
+        fit.message += buf;
+    }
+    static const char* names[termCount] = {"Q", "N", "B", "K", "R"};
+    for (int n = 0; n < termCount; ++n)
+        if (atBound[static_cast<std::size_t>(n)])
+            fit.message += std::string("; ") + names[n] +
+                           " held at the curve's own bound (C tau^n <= AVAR at every point)";
+    if (fit.sigmaWidening > 1.0) {
+        char buf[200];
+        std::snprintf(
+            buf, sizeof buf,
+            "; chi2/dof %.3g: the IEEE 952 terms do not describe this curve within its noise, every "
+            "sigma widened by %.3g",
+            fit.chi2PerDof, fit.sigmaWidening);
+        fit.message += buf;
+    }
     return fit;
 }
 

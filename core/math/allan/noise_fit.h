@@ -41,6 +41,23 @@ struct NoiseFit {
     std::array<bool, termCount> active{};   // term kept by the non-negative fit (false: C_n = 0)
     double chi2PerDof = 0.0;                // weighted residual chi-square / (points - active terms)
 
+    // Fit range: the leading points left out because the curve there is flatter than white noise (an
+    // on-chip anti-alias / decimation filter), 0 when none; the tau below which points were excluded.
+    int excludedShortTaus = 0;
+    double excludedBelowTauS = 0.0;
+    // The long-tau terms B, K, R obey C_n tau_i^n <= AVAR_i (all terms are non-negative): one the fit would
+    // push past the curve's own upper confidence bound is held at that bound (`atBound`).
+    std::array<bool, termCount> atBound{};
+    // Quality: chi2/dof within its 99 % chi-square bound is "good"; beyond, the five terms do not describe
+    // the curve within its noise and every sigma is widened by sqrt(chi2/dof) ("widened"; sigmaWidening > 1).
+    std::string quality;
+    double sigmaWidening = 1.0;
+    // The one way to state a term the curve does not resolve (C_n < 2 sigma): an upper limit (value in
+    // NoiseModel units: the curve's bound when the term is held there, else the value at C_n + 2 sigma).
+    // resolved[n] false then; 0 in upperLimit for resolved terms.
+    std::array<bool, termCount> resolved{};
+    NoiseModel upperLimit;
+
     // For plotting: at each tau of the input curve, the fitted ADEV and each term's ADEV line (deg/s).
     std::vector<double> tau, fittedDev;
     std::array<std::vector<double>, termCount> termDev;
@@ -54,6 +71,9 @@ struct NoiseFit {
 struct FitOptions {
     // Use only points whose edf is at least this (the last few points of a curve carry little information).
     double minEdf = 1.0;
+    // Leave out the leading points where the curve is flatter than white noise (local slope above -0.475)
+    // before a white stretch in the first half of the curve.
+    bool trimFilteredShortTaus = true;
 };
 
 // Fits an Allan-type curve (OADEV, ADEV or TOTDEV; others give ok = false: their tau^n coefficients differ).

@@ -7,3 +7,7 @@ add_dependencies(tst_allan_cli northseek-cli)
 
 # Coverage of the fit's uncertainties by Monte Carlo (a minute or so): `make soak`.
 northseek_add_qtest(tst_allan_soak SOURCES tst_allan_soak.cpp LIBS northseek_allan LABELS soak TIMEOUT 900)
+
+# The noise fit on a real part (tests/data excerpt of an Xsens MTi-G) and on a simulated low-passed part.
+northseek_add_qtest(tst_noise_fit SOURCES tst_noise_fit.cpp LIBS northseek_allan northseek_noise)
+target_compile_definitions(tst_noise_fit PRIVATE NORTHSEEK_TEST_DATA="${CMAKE_SOURCE_DIR}/tests/data")
