@@ -1,4 +1,5 @@
 #include "core/io/emulators/simulated_bench.h"
+#include "core/io/codecs/decode.h"
 #include "core/io/emulators/gyro_emulators.h"
 #include "core/math/noise/gyro_model.h"
 
@@ -154,11 +155,13 @@ struct SimulatedBench::Impl {
 
     void logLine(const char* role, const QString& line) const {
         if (o.verbose)
-            std::fprintf(stderr, "[sim %.3f s] %s <- %s\n", t, role, line.toLocal8Bit().constData());
+            std::fprintf(stderr, "[sim %s s] %s <- %s\n", codecs::formatFixed(t, 3).c_str(), role,
+                         line.toLocal8Bit().constData());
     }
     void logEvent(const QString& what) const {
         if (o.verbose)
-            std::fprintf(stderr, "[sim %.3f s] %s\n", t, what.toLocal8Bit().constData());
+            std::fprintf(stderr, "[sim %s s] %s\n", codecs::formatFixed(t, 3).c_str(),
+                         what.toLocal8Bit().constData());
     }
 
     double nextSampleTime() const {

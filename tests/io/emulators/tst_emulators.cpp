@@ -4,6 +4,7 @@
 #include "core/io/codecs/checksums.h"
 #include "core/io/emulators/gyro_emulators.h"
 #include "core/io/emulators/simulated_bench.h"
+#include "core/io/emulators/turntable_emulators.h"
 #include "core/math/noise/gyro_model.h"
 #include "core/math/units.h"
 
@@ -11,6 +12,7 @@
 #include <QFileInfo>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QLocale>
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -735,6 +737,29 @@ void TestEmulators::framesIgnoreTheLocale() {
                       QByteArray::fromStdString(codecs::hex(codecs::xor8(body.toStdString()), 2)) + "\r\n");
     QCOMPARE(ymr, VectorNavEmulator::frame("VNYMR,-012.500,+000.000,+000.000,+0.2121,-0.2121,+0.4000,+00.000,"
                                            "+00.000,-09.807,+0.000010,-0.000025,+0.000000"));
+    // The turntable emulators' numbers (GRBL status and settings, Zaber data) under the German locale too,
+    // for the C library and for Qt.
+    QVERIFY(std::setlocale(LC_NUMERIC, "de_DE.UTF-8"));
+    QLocale::setDefault(QLocale(QLocale::German, QLocale::Germany));
+    noise::TurntableModel table;
+    GrblEmulator grbl(&table);
+    QCOMPARE(grbl.receive("G1 X12.5 F6000\n"), QByteArray("ok\r\n"));
+    for (int i = 0; i < 5000 && table.busy(); ++i) {
+        table.advance(0.01);
+        grbl.poll();
+    }
+    const QByteArray status = grbl.receive("?");
+    const QByteArray settings = grbl.receive("$$\n");
+    noise::TurntableModel table2;
+    ZaberEmulator zaber(&table2);
+    const QByteArray speed = zaber.receive("/1 get maxspeed accel\n");
+    QLocale::setDefault(QLocale::c());
+    std::setlocale(LC_NUMERIC, before.c_str());
+    QCOMPARE(status, QByteArray("<Idle|MPos:12.500,0.000,0.000|FS:0,0|WCO:0.000,0.000,0.000>\r\n"));
+    QVERIFY2(settings.contains("$11=0.010\r\n$12=0.002\r\n") && settings.contains("$110=1800.000\r\n"),
+             settings.constData());
+    QCOMPARE(speed, QByteArray("@01 0 OK IDLE WR 209715 42\r\n")); // 30 deg/s, 60 deg/s^2: 128000 x 1.6384,
+                                                                   // 256000 x 1.6384 / 1e4
 }
 
 void TestEmulators::gyrLinesAndRate() {
