@@ -545,6 +545,14 @@ Nordsuche mit einem MEMS-Gyroskop auf einem Drehtisch.</translation>
         <comment>event kind</comment>
         <translation>Fehler</translation>
     </message>
+    <message>
+        <source>Static run: no heading</source>
+        <translation>Statischer Lauf: kein Kurs</translation>
+    </message>
+    <message>
+        <source>ARW %1 °/√h, bias instability %2 °/h</source>
+        <translation>ARW %1 °/√h, Bias-Instabilität %2 °/h</translation>
+    </message>
 </context>
 <context>
     <name>QObject</name>

@@ -545,6 +545,14 @@ North finding with a MEMS gyroscope on a turntable.</source>
         <comment>event kind</comment>
         <translation>错误</translation>
     </message>
+    <message>
+        <source>Static run: no heading</source>
+        <translation>静态运行：无航向</translation>
+    </message>
+    <message>
+        <source>ARW %1 °/√h, bias instability %2 °/h</source>
+        <translation>ARW %1 °/√h，零偏不稳定性 %2 °/h</translation>
+    </message>
 </context>
 <context>
     <name>QObject</name>

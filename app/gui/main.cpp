@@ -113,6 +113,9 @@ int main(int argc, char** argv) {
     const QString themeName = parser.isSet(themeOpt) ? parser.value(themeOpt)
                                                      : settings.value(QStringLiteral("ui/theme")).toString();
     northseek::widgets::applyTheme(app, northseek::widgets::themeFromString(themeName));
+    // What the Settings menu ticks: the theme and language in use, also when given on the command line.
+    app.setProperty("northseekTheme", themeName);
+    app.setProperty("northseekLanguage", lang);
 
     MainWindow window;
     window.show();

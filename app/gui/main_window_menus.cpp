@@ -118,8 +118,11 @@ void MainWindow::buildMenus() {
     auto* settings = menuBar()->addMenu(tr("&Settings"));
     auto* theme = settings->addMenu(tr("&Theme"));
     auto* themes = new QActionGroup(this);
+    const QVariant themeInUse = qApp->property("northseekTheme"); // set by main(), --theme included
     const QString currentTheme =
-        QSettings().value(QStringLiteral("ui/theme"), QStringLiteral("system")).toString();
+        themeInUse.isValid()
+            ? themeInUse.toString()
+            : QSettings().value(QStringLiteral("ui/theme"), QStringLiteral("system")).toString();
     const std::pair<QString, QString> themeItems[] = {{QStringLiteral("system"), tr("Follow the system")},
                                                       {QStringLiteral("light"), tr("Light")},
                                                       {QStringLiteral("dark"), tr("Dark")}};
@@ -136,7 +139,10 @@ void MainWindow::buildMenus() {
     }
     auto* lang = settings->addMenu(tr("&Language"));
     auto* langs = new QActionGroup(this);
-    const QString currentLang = QSettings().value(QStringLiteral("ui/language")).toString();
+    const QVariant langInUse = qApp->property("northseekLanguage");
+    const QString currentLang = langInUse.isValid()
+                                    ? langInUse.toString()
+                                    : QSettings().value(QStringLiteral("ui/language")).toString();
     const std::pair<QString, QString> langItems[] = {
         {QString(), tr("Follow the system")},
         {QStringLiteral("en"), QStringLiteral("English")},

@@ -134,6 +134,14 @@ void MainWindow::onFinished(const QString& state, const QString& message) {
         if (!sessionDir_.isEmpty())
             addRecent(sessionDir_);
     }
+    if (live_->isStaticPlan() && !lastEstimate_.valid && live_->allanFit().ok) {
+        // A static run's result is the sensor's noise, not a heading: say so where the heading would be.
+        const NoiseModel& m = live_->allanFit().model;
+        compass_->setNoHeadingText(tr("Static run: no heading"),
+                                   tr("ARW %1 °/√h, bias instability %2 °/h")
+                                       .arg(QLocale().toString(m.arw_deg_per_sqrt_h, 'g', 3),
+                                            QLocale().toString(m.bias_instability_deg_per_h, 'g', 3)));
+    }
     const HeadingEstimate& last = lastEstimate_; // the stream's final result, or a re-analysis of it
     const QLocale l;
     const QString result =

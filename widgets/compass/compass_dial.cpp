@@ -63,6 +63,7 @@ void CompassDial::setEstimate(const HeadingEstimate& e) {
 void CompassDial::clear() {
     valid_ = false;
     error_.clear();
+    noHeadingTitle_.clear();
     method_.clear();
     update();
 }
@@ -92,6 +93,13 @@ QString CompassDial::intervalText() const {
     };
     const QLocale l;
     return tr("95 %: %1° … %2°").arg(l.toString(shown(lo_), 'f', dec), l.toString(shown(hi_), 'f', dec));
+}
+
+void CompassDial::setNoHeadingText(const QString& title, const QString& detail) {
+    valid_ = false;
+    noHeadingTitle_ = title;
+    error_ = detail;
+    update();
 }
 
 void CompassDial::setCaveat(const QString& text) {
@@ -219,7 +227,7 @@ void CompassDial::renderTo(QPainter& p, const QRectF& target) const {
             p.setPen(fg);
         }
     } else {
-        line(tr("No heading yet"), true);
+        line(noHeadingTitle_.isEmpty() ? tr("No heading yet") : noHeadingTitle_, true);
         line(error_.isEmpty() ? tr("Waiting for data") : error_, false);
     }
     p.restore();

@@ -19,6 +19,9 @@ public:
     // A warning that changes the result (e.g. a bias the sigma does not include), drawn under the numbers
     // in the warning colour with its full text as the tooltip; "" removes it. clear() keeps it.
     void setCaveat(const QString& text);
+    // Without a heading: what to say instead of "No heading yet" (a static run's result is its Allan
+    // deviation), and the line under it. clear() goes back to "No heading yet".
+    void setNoHeadingText(const QString& title, const QString& detail);
     QString caveat() const { return caveat_; }
     bool hasHeading() const { return valid_; }
     double headingDeg() const { return heading_; }
@@ -43,7 +46,7 @@ protected:
 private:
     bool valid_ = false;
     double heading_ = 0.0, sigma_ = 0.0, lo_ = 0.0, hi_ = 0.0;
-    QString method_, error_, caveat_;
+    QString method_, error_, caveat_, noHeadingTitle_;
 };
 
 } // namespace northseek::widgets

@@ -21,6 +21,12 @@ struct HeadingConvergencePlot::Impl {
     double targetSigma = 0.0, trueHeading = kNaN;
 };
 
+void HeadingConvergencePlot::prepareData(int widthPx) {
+    // An "h:mm:ss" label is about 60 px wide: one tick per 110 px keeps them apart in a narrow dock (the
+    // two rects share one ticker).
+    d_->bottom->axis(QCPAxis::atBottom)->ticker()->setTickCount(std::clamp(widthPx / 110, 2, 6));
+}
+
 HeadingConvergencePlot::HeadingConvergencePlot(QWidget* parent)
     : PlotWidget(parent), d_(std::make_unique<Impl>()) {
     QCustomPlot* p = customPlot();

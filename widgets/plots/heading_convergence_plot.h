@@ -31,6 +31,7 @@ public:
 protected:
     void applyColors(const PlotColors& colors) override;
     void retranslate() override;
+    void prepareData(int widthPx) override; // time ticks spaced for the width
 
 private:
     void rebuild();
