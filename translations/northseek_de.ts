@@ -474,8 +474,8 @@ Nordsuche mit einem MEMS-Gyroskop auf einem Drehtisch.</translation>
         <translation>⚠ Beeinflusst das Ergebnis: %1</translation>
     </message>
     <message>
-        <source>see the warning above the rate plot</source>
-        <translation>siehe Warnung über dem Drehratenplot</translation>
+        <source>see the warning above the plot</source>
+        <translation>siehe Warnung oben</translation>
     </message>
     <message>
         <source>The notes could not be saved (%1). Quit and lose them?</source>

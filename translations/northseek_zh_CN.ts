@@ -474,8 +474,8 @@ North finding with a MEMS gyroscope on a turntable.</source>
         <translation>⚠ 影响结果：%1</translation>
     </message>
     <message>
-        <source>see the warning above the rate plot</source>
-        <translation>见角速率图上方的警告</translation>
+        <source>see the warning above the plot</source>
+        <translation>见上方警告</translation>
     </message>
     <message>
         <source>The notes could not be saved (%1). Quit and lose them?</source>

@@ -140,7 +140,7 @@ void MainWindow::buildUi() {
     log_->setAlternatingRowColors(true);
     log_->header()->setStretchLastSection(true);
     log_->setColumnWidth(0, 76);
-    log_->setColumnWidth(1, 68);
+    log_->setColumnWidth(1, 92); // "Schätzung", "Wiederherstellung" elide less
     log_->setColumnWidth(2, 56);
     logDock_ = dock(this, tr("Event log"), QStringLiteral("logDock"), log_);
     notes_ = new QPlainTextEdit(this);
@@ -249,7 +249,7 @@ void MainWindow::showWarning(const QString& text) {
     banner_->setText(text.isEmpty() ? QString() : tr("⚠ Affects the result: %1").arg(text));
     banner_->setToolTip(text);
     banner_->setVisible(!text.isEmpty());
-    compass_->setCaveat(text.isEmpty() ? QString() : tr("see the warning above the rate plot"));
+    compass_->setCaveat(text.isEmpty() ? QString() : tr("see the warning above the plot"));
     compass_->setToolTip(text);
 }
 

@@ -45,13 +45,25 @@ struct AllanPlot::Impl {
     std::vector<double> tau, dev, lo, hi; // valid points only, deg/s
 };
 
+namespace {
+// Many locales (German among them) spell the exponent "E"; QCustomPlot typesets only "e" as a power of ten
+// ("gb" format), so a German axis read "1E+03" where an English one reads 10³.
+class LocaleLogTicker : public QCPAxisTickerLog {
+protected:
+    QString getTickLabel(double tick, const QLocale& locale, QChar formatChar, int precision) override {
+        return QCPAxisTickerLog::getTickLabel(tick, locale, formatChar, precision)
+            .replace(QLatin1Char('E'), QLatin1Char('e'));
+    }
+};
+} // namespace
+
 AllanPlot::AllanPlot(QWidget* parent) : PlotWidget(parent), d_(std::make_unique<Impl>()) {
     QCustomPlot* p = customPlot();
     Impl& d = *d_;
     devName_ = QStringLiteral("OADEV");
     for (QCPAxis* a : {p->xAxis, p->yAxis}) {
         a->setScaleType(QCPAxis::stLogarithmic);
-        QSharedPointer<QCPAxisTickerLog> t(new QCPAxisTickerLog);
+        QSharedPointer<QCPAxisTickerLog> t(new LocaleLogTicker);
         t->setLogBase(10);
         t->setSubTickCount(8);
         a->setTicker(t);
