@@ -223,7 +223,7 @@ void CompassDial::renderTo(QPainter& p, const QRectF& target) const {
         line(intervalText(), false);
         if (!caveat_.isEmpty()) {
             p.setPen(QColor(215, 120, 0));
-            line(QStringLiteral("⚠ ") + caveat_, true);
+            line(QStringLiteral("⚠ ") + caveat_, false); // regular weight: it fits a narrow dock
             p.setPen(fg);
         }
     } else {
