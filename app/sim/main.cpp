@@ -50,7 +50,7 @@ int main(int argc, char** argv) {
     const QCommandLineOption versionOpt(QStringLiteral("version"),
                                         QStringLiteral("Show the version and git revision."));
     const QCommandLineOption tableOpt(QStringLiteral("turntable-protocol"),
-                                      QStringLiteral("zaber (default) or grbl."), QStringLiteral("P"),
+                                      QStringLiteral("zaber (default), grbl or smc100."), QStringLiteral("P"),
                                       QStringLiteral("zaber"));
     const QCommandLineOption gyroOpt(QStringLiteral("gyro-protocol"),
                                      QStringLiteral("gyr (default) or vectornav."), QStringLiteral("P"),

@@ -4,6 +4,7 @@
 #include "core/io/codecs/grbl.h"
 #include "core/io/codecs/gyr.h"
 #include "core/io/codecs/line_framer.h"
+#include "core/io/codecs/smc100.h"
 #include "core/io/codecs/vectornav.h"
 #include "core/io/codecs/zaber.h"
 
@@ -108,8 +109,30 @@ void vnLine(std::string_view s) {
     checkResult(codecs::parseVnImu(*r.value));
 }
 
+void smcLine(std::string_view s) {
+    const auto r = codecs::decodeSmc(s);
+    checkResult(r);
+    if (!r.ok())
+        return;
+    check(r.value->address >= 1 && r.value->address <= 31, "smc100 address range");
+    check(r.value->command.size() == 2, "smc100 command letters");
+    const auto st = codecs::parseSmcStatus(r.value->value);
+    checkResult(st);
+    if (st.ok()) {
+        check(st.value->errors <= 0xFFFF, "smc100 error bits");
+        check(codecs::smcStateKind(st.value->state) != codecs::SmcState::Unknown, "smc100 known state");
+        (void)codecs::smcStateText(st.value->state);
+        (void)codecs::smcErrorBitsText(st.value->errors);
+    }
+    if (!r.value->value.empty())
+        (void)codecs::smcCommandErrorText(r.value->value[0]);
+}
+
 } // namespace
 
+void smc100(const std::uint8_t* data, std::size_t size) {
+    smcLine(view(data, size));
+}
 void zaber(const std::uint8_t* data, std::size_t size) {
     zaberLine(view(data, size));
 }

@@ -11,6 +11,7 @@ void zaber(const std::uint8_t* data, std::size_t size);
 void grbl(const std::uint8_t* data, std::size_t size);
 void gyr(const std::uint8_t* data, std::size_t size); // $GYR, CSV and Murata lines
 void vectornav(const std::uint8_t* data, std::size_t size);
+void smc100(const std::uint8_t* data, std::size_t size); // Newport SMC100 replies and TS status
 void stream(const std::uint8_t* data, std::size_t size); // framing + every decoder, as the drivers use them
 
 } // namespace northseek::fuzz

@@ -439,9 +439,10 @@ bool SimulatedBench::start(QString* error) {
     if (d_)
         return fail(QStringLiteral("simulated bench already started"));
     const Options& o = options_;
-    if (o.turntableProtocol != QLatin1String("zaber") && o.turntableProtocol != QLatin1String("grbl"))
-        return fail(
-            QStringLiteral("unknown turntable protocol '%1' (zaber or grbl)").arg(o.turntableProtocol));
+    if (o.turntableProtocol != QLatin1String("zaber") && o.turntableProtocol != QLatin1String("grbl") &&
+        o.turntableProtocol != QLatin1String("smc100"))
+        return fail(QStringLiteral("unknown turntable protocol '%1' (zaber, grbl or smc100)")
+                        .arg(o.turntableProtocol));
     if (o.gyroProtocol != QLatin1String("gyr") && o.gyroProtocol != QLatin1String("vectornav"))
         return fail(QStringLiteral("unknown gyro protocol '%1' (gyr or vectornav)").arg(o.gyroProtocol));
     if (!std::isfinite(o.heading_deg))
@@ -481,8 +482,10 @@ bool SimulatedBench::start(QString* error) {
     const std::uint64_t rejectSeed = noise::splitMix64(s);
     if (o.turntableProtocol == QLatin1String("zaber"))
         d->tableEmu = std::make_unique<ZaberEmulator>(d->table.get(), o.zaber);
-    else
+    else if (o.turntableProtocol == QLatin1String("grbl"))
         d->tableEmu = std::make_unique<GrblEmulator>(d->table.get(), o.grbl);
+    else
+        d->tableEmu = std::make_unique<Smc100Emulator>(d->table.get(), o.smc100);
     d->tableEmu->setRejectMoves(plan->turntableRejectFraction, rejectSeed);
     if (o.gyroProtocol == QLatin1String("gyr"))
         d->gyroEmu = std::make_unique<GyrEmulator>(spec.rate_hz);

@@ -35,7 +35,7 @@ class SimulatedBench : public QObject {
     Q_OBJECT
 public:
     struct Options {
-        QString turntableProtocol = QStringLiteral("zaber"); // "zaber" | "grbl"
+        QString turntableProtocol = QStringLiteral("zaber"); // "zaber" | "grbl" | "smc100"
         QString gyroProtocol = QStringLiteral("gyr");        // "gyr" | "vectornav"
         double heading_deg = 0.0;
         double latitude_deg = 29.5;
@@ -50,6 +50,7 @@ public:
         noise::TurntableParams table;
         ZaberConfig zaber;
         GrblConfig grbl;
+        Smc100Config smc100;
         std::function<void(const BenchSample&)> onSample; // optional, called on the simulation thread
     };
 

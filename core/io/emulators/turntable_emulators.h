@@ -154,4 +154,33 @@ private:
     int wcoCounter_ = 0, ovrCounter_ = 0;
 };
 
+struct Smc100Config {
+    int address = 1;
+    double minDeg = -1000.0, maxDeg = 1000.0; // SL, SR (software limits)
+    QString version = QStringLiteral("SMC_CC - Controller-driver version 3.0.1");
+    QString stage = QStringLiteral("URS100BCC"); // ID? (the stage identifier)
+};
+
+// Newport SMC100CC with a URS rotation stage (degrees): `xxAA[nn|?]` + CR LF, replies `xxAAvalue` + CR LF, a
+// refused command answers nothing and sets the TE letter; the TS states of the manual (NOT REFERENCED after
+// power-up, HOMING, MOVING, READY, DISABLE, CONFIGURATION).
+class Smc100Emulator final : public TurntableEmulator {
+public:
+    Smc100Emulator(noise::TurntableModel* table, const Smc100Config& config = {});
+    QByteArray receive(const QByteArray& bytes) override;
+    QByteArray poll() override;
+    QByteArray powerUp() override { return {}; }
+
+private:
+    QByteArray handleLine(const QByteArray& line);
+    QByteArray move(double target, char* err);
+
+    Smc100Config config_;
+    int state_ = 0x0A; // NOT REFERENCED from reset
+    unsigned errors_ = 0;
+    char lastError_ = '@';
+    double target_ = 0.0;
+    double velocity_ = 20.0, accel_ = 80.0; // VA, AC (deg/s, deg/s^2)
+};
+
 } // namespace northseek::emulators

@@ -4,6 +4,7 @@
 #include "tests/fuzz/fuzz_codecs.h"
 
 #include <QtTest>
+#include <iterator>
 #include <random>
 #include <string>
 #include <vector>
@@ -27,11 +28,14 @@ private slots:
             "G:  -123 GS:0 AX:   12 AY:   -3 AZ: 1000 AS:1F",
             "$VNRRG,01*E15F",
             "$VNWRG,06,14*59",
+            "1TS000033",
+            "1TP90.00000",
             "$VNYMR,+006.380,+000.023,-001.953,+1.0640,-0.2531,+3.0614,+00.005,+00.344,-09.758,-0.001222,"
             "-0.000450,-0.001218*67"};
         using Target = void (*)(const std::uint8_t*, std::size_t);
-        const Target targets[] = {northseek::fuzz::zaber, northseek::fuzz::grbl, northseek::fuzz::gyr,
-                                  northseek::fuzz::vectornav, northseek::fuzz::stream};
+        const Target targets[] = {northseek::fuzz::zaber,  northseek::fuzz::grbl,
+                                  northseek::fuzz::gyr,    northseek::fuzz::vectornav,
+                                  northseek::fuzz::smc100, northseek::fuzz::stream};
         const long perTarget = qEnvironmentVariableIntValue("NORTHSEEK_SOAK_INPUTS") > 0
                                    ? qEnvironmentVariableIntValue("NORTHSEEK_SOAK_INPUTS")
                                    : 10000000;
@@ -73,7 +77,7 @@ private slots:
             }
         }
         qInfo("%ld inputs, no invariant violated", total);
-        QCOMPARE(total, perTarget * 5);
+        QCOMPARE(total, perTarget * long(std::size(targets)));
     }
 };
 

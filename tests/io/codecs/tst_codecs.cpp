@@ -3,6 +3,7 @@
 #include "core/io/codecs/checksums.h"
 #include "core/io/codecs/grbl.h"
 #include "core/io/codecs/gyr.h"
+#include "core/io/codecs/smc100.h"
 #include "core/io/codecs/vectornav.h"
 #include "core/io/codecs/zaber.h"
 
@@ -30,6 +31,43 @@ std::string withXor(const std::string& body) {
 class TestCodecs : public QObject {
     Q_OBJECT
 private slots:
+    // Newport SMC100 (user manual): replies `xxAAvalue`, TS = 4 hex error bits + 2 hex state, TE letters.
+    void smc100() {
+        using namespace northseek::codecs;
+        QCOMPARE(encodeSmc(1, "PA", "90"), std::string("1PA90\r\n"));
+        QCOMPARE(encodeSmc(12, "TS"), std::string("12TS\r\n"));
+        auto r = decodeSmc("1TP90.00000\r\n");
+        QVERIFY(r.ok());
+        QCOMPARE(r.value->address, 1);
+        QCOMPARE(r.value->command, std::string("TP"));
+        QCOMPARE(r.value->value, std::string("90.00000"));
+        r = decodeSmc("1VE SMC_CC - Controller-driver version 3.0.1");
+        QCOMPARE(r.value->value, std::string("SMC_CC - Controller-driver version 3.0.1"));
+        QCOMPARE(decodeSmc("").error, DecodeError::Empty);
+        QCOMPARE(decodeSmc("TP90").error, DecodeError::BadStart);
+        QCOMPARE(decodeSmc("32TP1").error, DecodeError::OutOfRange);
+        QCOMPARE(decodeSmc("0TP1").error, DecodeError::OutOfRange);
+        QCOMPARE(decodeSmc("1T").error, DecodeError::Truncated);
+        QCOMPARE(decodeSmc("1tp1").error, DecodeError::UnknownMessage);
+        auto st = parseSmcStatus("000033");
+        QVERIFY(st.ok());
+        QCOMPARE(st.value->errors, 0u);
+        QCOMPARE(st.value->state, 0x33);
+        QCOMPARE(smcStateKind(st.value->state), SmcState::Ready);
+        QCOMPARE(smcStateText(0x33), std::string("READY from MOVING"));
+        st = parseSmcStatus("00200A");
+        QCOMPARE(st.value->errors, 0x20u);
+        QCOMPARE(smcStateKind(0x0A), SmcState::NotReferenced);
+        QCOMPARE(smcErrorBitsText(0x21), std::string("following error, negative end of run"));
+        QCOMPARE(parseSmcStatus("00003").error, DecodeError::FieldCount);
+        QCOMPARE(parseSmcStatus("00G033").error, DecodeError::BadNumber);
+        QCOMPARE(parseSmcStatus("000099").error, DecodeError::OutOfRange);
+        QCOMPARE(smcStateKind(0x1E), SmcState::Homing);
+        QCOMPARE(smcStateKind(0x28), SmcState::Moving);
+        QCOMPARE(smcStateKind(0x3C), SmcState::Disable);
+        QCOMPARE(smcCommandErrorText('H'), std::string("command not allowed in NOT REFERENCED state"));
+        QCOMPARE(smcCommandErrorText('@'), std::string("no error"));
+    }
     // ---- Zaber ----
     void zaberEncode_data() {
         QTest::addColumn<int>("device");

@@ -174,6 +174,7 @@ private slots:
     void zaberVectorsOverPty();
     void zaberDiscoveryAndHoming();
     void grblOverPty();
+    void smc100OverPty();
     void grblStreamingAndGcode();
     void vectorNavOverPty();
     void vectorNavRegistersPortsAndOutputs();
@@ -653,6 +654,85 @@ void TestEmulators::vectorNavOverPty() {
     QVERIFY2(!c.buffer().contains("$VNYMR"), c.buffer().left(80).constData());
     QCOMPARE(ask("$VNASY,1*XX\r\n", "$VNASY"), VectorNavEmulator::frame("VNASY,1"));
     QVERIFY(ask("", "$VNYMR").startsWith("$VNYMR"));
+    bench.stop();
+}
+
+// Newport SMC100CC + URS stage as its manual describes: NOT REFERENCED at power-up, OR homes, PA/PR move,
+// TP/TS/TE report; a refused command answers nothing and leaves its TE letter.
+void TestEmulators::smc100OverPty() {
+    auto o = baseOptions();
+    o.turntableProtocol = QStringLiteral("smc100");
+    o.accel = 20.0;
+    o.table.power_up_offset_deg = 300.0; // homing drives 300 deg: 15 s simulated
+    SimulatedBench bench(o);
+    QString err;
+    QVERIFY2(bench.start(&err), qPrintable(err));
+    PtyClient c(bench.turntablePath());
+    auto ask = [&](const QByteArray& cmd) {
+        c.send(cmd + "\r\n");
+        return c.line(1000);
+    };
+    auto silent = [&](const QByteArray& cmd) {
+        c.send(cmd + "\r\n");
+        c.pump(150);
+        const bool quiet = c.buffer().isEmpty();
+        c.buffer().clear();
+        return quiet;
+    };
+    auto waitState = [&](const QByteArray& state) {
+        QByteArray ts;
+        for (int i = 0; i < 500 && ts != "1TS0000" + state + "\r\n"; ++i) {
+            QTest::qWait(10);
+            ts = ask("1TS");
+        }
+        return ts;
+    };
+    QCOMPARE(ask("1TS"), QByteArray("1TS00000A\r\n"));
+    QCOMPARE(ask("1VE"), QByteArray("1VE SMC_CC - Controller-driver version 3.0.1\r\n"));
+    QCOMPARE(ask("1ID?"), QByteArray("1IDURS100BCC\r\n"));
+    QCOMPARE(ask("1SL?"), QByteArray("1SL-1000\r\n"));
+    QCOMPARE(ask("1SR?"), QByteArray("1SR1000\r\n"));
+    QVERIFY(silent("1PA90")); // not referenced yet
+    QCOMPARE(ask("1TE"), QByteArray("1TEH\r\n"));
+    QCOMPARE(ask("1TE"), QByteArray("1TE@\r\n")); // reading clears it
+    QVERIFY(silent("1OR"));
+    QCOMPARE(ask("1TS"), QByteArray("1TS00001E\r\n"));
+    QCOMPARE(waitState("32"), QByteArray("1TS000032\r\n"));
+    QCOMPARE(ask("1TP"), QByteArray("1TP0.00000\r\n"));
+    QVERIFY(silent("1OR"));
+    QCOMPARE(ask("1TE"), QByteArray("1TEK\r\n"));
+    QVERIFY(silent("1PA90"));
+    QCOMPARE(ask("1TS"), QByteArray("1TS000028\r\n"));
+    QCOMPARE(waitState("33"), QByteArray("1TS000033\r\n"));
+    QCOMPARE(ask("1TP"), QByteArray("1TP90.00000\r\n"));
+    QCOMPARE(ask("1TH"), QByteArray("1TH90.00000\r\n"));
+    QVERIFY(silent("1PR-30"));
+    QCOMPARE(waitState("33"), QByteArray("1TS000033\r\n"));
+    QCOMPARE(ask("1TP"), QByteArray("1TP60.00000\r\n"));
+    QVERIFY(silent("1PA2000"));
+    QCOMPARE(ask("1TE"), QByteArray("1TEG\r\n"));
+    QVERIFY(silent("1PAxyz"));
+    QCOMPARE(ask("1TE"), QByteArray("1TEC\r\n"));
+    QVERIFY(silent("1QQ"));
+    QCOMPARE(ask("1TE"), QByteArray("1TEA\r\n"));
+    QVERIFY(silent("2TP")); // another controller's address
+    // Stop during a move, disable / enable.
+    QVERIFY(silent("1VA5"));
+    QCOMPARE(ask("1VA?"), QByteArray("1VA5\r\n"));
+    QVERIFY(silent("1PA300"));
+    QTest::qWait(50);
+    QVERIFY(silent("1ST"));
+    QCOMPARE(waitState("33"), QByteArray("1TS000033\r\n"));
+    const double stoppedAt = ask("1TP").mid(3).trimmed().toDouble();
+    QVERIFY2(stoppedAt > 60.0 && stoppedAt < 299.0, qPrintable(QString::number(stoppedAt)));
+    QVERIFY(silent("1MM0"));
+    QCOMPARE(ask("1TS"), QByteArray("1TS00003C\r\n"));
+    QVERIFY(silent("1PA10"));
+    QCOMPARE(ask("1TE"), QByteArray("1TEJ\r\n"));
+    QVERIFY(silent("1MM1"));
+    QCOMPARE(ask("1TS"), QByteArray("1TS000034\r\n"));
+    QVERIFY(silent("1RS"));
+    QCOMPARE(ask("1TS"), QByteArray("1TS00000A\r\n"));
     bench.stop();
 }
 
