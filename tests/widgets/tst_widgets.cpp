@@ -491,6 +491,16 @@ private slots:
         QVERIFY(countColour(withCaveat, warn, 30) > 30);
         dial.setCaveat(QString());
         QCOMPARE(countColour(render(), warn, 30), 0);
+
+        // A static run has no heading: the dial says what it measured instead of "No heading yet".
+        dial.clear();
+        const QImage waiting = render();
+        dial.setNoHeadingText(QStringLiteral("Static run: no heading"), QStringLiteral("ARW 0.45 °/√h"));
+        QVERIFY(!dial.hasHeading());
+        QVERIFY(dial.headingText().isEmpty());
+        QVERIFY(render() != waiting);
+        dial.clear();
+        QVERIFY(render() == waiting);
     }
 
     // A replayed session's devices, not today's settings: identities, protocols, ports, the bench.
