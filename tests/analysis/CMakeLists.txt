@@ -3,3 +3,6 @@
 northseek_add_qtest(tst_analysis SOURCES tst_analysis.cpp LIBS northseek_experiment TIMEOUT 240)
 target_compile_definitions(tst_analysis PRIVATE NORTHSEEK_CLI_EXE="$<TARGET_FILE:northseek-cli>")
 add_dependencies(tst_analysis northseek-cli northseek-cli-report)
+
+# Coverage of every method on the simulated paper gyro without a noise model (issue #15): `make soak`.
+northseek_add_qtest(tst_analysis_soak SOURCES tst_analysis_soak.cpp LIBS northseek_analysis northseek_noise LABELS soak TIMEOUT 900)

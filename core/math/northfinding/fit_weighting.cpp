@@ -45,7 +45,8 @@ std::string whitenByNoiseModel(const std::vector<PositionMean>& means, const Noi
 // Sigma. Only when the excess is significant (one-sided 95 %): white noise alone would otherwise get a fitted
 // flicker term in half of all runs and a needlessly wide interval. Leaves w alone when no B in [1e-4, 1e4]
 // deg/h brings chi2 per dof down to 1.
-void fitFlickerLevel(const std::vector<PositionMean>& means, const FitDesign& d, Weighting& w) {
+void fitFlickerLevel(const std::vector<PositionMean>& means, const FitDesign& d, Weighting& w,
+                     bool onlyWhenSignificant = true) {
     const int dofHere = d.n - d.p;
     Eigen::VectorXd sem2(d.n);
     for (int r = 0; r < d.n; ++r)
@@ -64,7 +65,8 @@ void fitFlickerLevel(const std::vector<PositionMean>& means, const FitDesign& d,
             *lOut = llt.matrixL();
         return (yl - xl * bl).squaredNorm() / dofHere;
     };
-    if (!(chi2At(0.0, nullptr) > 1.0 + 1.645 * std::sqrt(2.0 / dofHere)))
+    const double threshold = onlyWhenSignificant ? 1.0 + 1.645 * std::sqrt(2.0 / dofHere) : 1.0;
+    if (!(chi2At(0.0, nullptr) > threshold))
         return;
     // chi2(B) falls as B grows: bisect log B (deg/h) over [1e-4, 1e4].
     double lo = -4.0, hi = 4.0;
@@ -133,11 +135,27 @@ std::optional<NoiseModel> noiseFromDwells(const std::vector<PositionMean>& means
     std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
     NoiseModel model;
     model.arw_deg_per_sqrt_h = std::sqrt(v[v.size() / 2]) * 60.0;
+    // No drift term: the methods this model serves (two-, four-position, Kalman) have none, so the slow
+    // wander a time column would absorb is part of the noise they must be told about. Any excess of chi2
+    // over 1 sets B, not only a significant one: the fit itself inflates by the residuals when the excess is
+    // small, these methods have nothing else (a B of 0 whenever the excess is not significant made the
+    // Kalman filter's interval cover 85 % on the simulated paper gyro).
     FitOptions fo;
+    fo.drift = DriftModel::None;
     detail::FitDesign d;
     detail::Weighting w;
-    if (detail::buildFitDesign(means, fo, d).empty() && detail::whitenFit(means, fo, d, w).empty())
+    if (!detail::buildFitDesign(means, fo, d).empty())
+        return model;
+    w.haveSem = true;
+    bool durations = true;
+    for (int i : d.use) {
+        w.haveSem = w.haveSem && means[i].sem_dps > 0.0 && std::isfinite(means[i].sem_dps);
+        durations = durations && means[i].duration_s > 0.0;
+    }
+    if (w.haveSem && durations && d.n - d.p >= 3) {
+        detail::fitFlickerLevel(means, d, w, false);
         model.bias_instability_deg_per_h = w.fittedFlicker;
+    }
     return model;
 }
 
