@@ -128,6 +128,7 @@ private slots:
         const int logs = 40;
         bool shown = false;
         std::map<std::string, int> claimed, refused;
+        std::map<std::string, double> amp2, ampSigma; // sums over the logs
         for (int k = 0; k < logs; ++k) {
             // 36 positions x (2 s move + 18 s dwell) = 12 min at 100 Hz.
             const auto rates = staticScc1300(9.0 * k, 72000, 1000 + static_cast<std::uint64_t>(k));
@@ -149,6 +150,8 @@ private slots:
                 }
                 if (!shown)
                     qInfo("%s: %s", e.method.c_str(), e.valid ? "valid" : e.error.c_str());
+                amp2[e.method] += e.amplitude_dps * e.amplitude_dps;
+                ampSigma[e.method] += e.amplitude_sigma_dps;
             }
             shown = true;
         }
@@ -156,6 +159,13 @@ private slots:
             qInfo("%s: claimed a heading on %d of %d no-signal logs, refused %d", m, claimed[m], logs,
                   refused[m]);
             QVERIFY2(claimed[m] <= logs / 20, m);
+        }
+        // With no signal E|(c, s)|^2 = trace(Sigma): the rms amplitude is sqrt(2) x an honest amplitude sigma
+        // (isotropic Sigma); the issue allows 1.6x. Two-position assumes its amplitude, it measures none.
+        for (const char* m : {"fit", "four-position", "kalman"}) {
+            const double ratio = std::sqrt(amp2[m] / logs) / (ampSigma[m] / logs);
+            qInfo("%s: rms amplitude / mean amplitude sigma %.2f", m, ratio);
+            QVERIFY2(ratio < 1.6, m);
         }
     }
 
