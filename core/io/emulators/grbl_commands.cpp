@@ -112,9 +112,10 @@ QByteArray GrblEmulator::executeSystem(const QByteArray& line) {
         }
         if (c1 == 'G') {
             auto g = [](int v) { return QByteArray::number(v); };
-            QByteArray s = "[GC:G" + g(modal_.motion) + " G54 G17 " + (modal_.inches ? "G20" : "G21") + " " +
-                           (modal_.absolute ? "G90" : "G91") + " G94 M" + g(modal_.spindle) + " M" +
-                           g(modal_.coolant) + " T0 F" + QByteArray::number(std::lround(modal_.feed)) + " S" +
+            QByteArray s = "[GC:G" + g(modal_.motion) + " G" + g(54 + modal_.wcs) + " G17 " +
+                           (modal_.inches ? "G20" : "G21") + " " + (modal_.absolute ? "G90" : "G91") +
+                           " G94 M" + g(modal_.spindle) + " M" + g(modal_.coolant) + " T0 F" +
+                           QByteArray::number(std::lround(modal_.feed)) + " S" +
                            QByteArray::number(std::lround(modal_.speed)) + "]\r\n";
             return s + okLine;
         }
@@ -144,8 +145,10 @@ QByteArray GrblEmulator::executeSystem(const QByteArray& line) {
         if (line.size() != 2)
             return err(3);
         QByteArray s;
-        for (const char* n : {"G54", "G55", "G56", "G57", "G58", "G59", "G28", "G30", "G92"})
-            s += "[" + QByteArray(n) + ":0.000,0.000,0.000]\r\n";
+        auto xyz = [](double x) { return QByteArray::number(x, 'f', 3) + ",0.000,0.000]\r\n"; };
+        for (int k = 0; k < 6; ++k)
+            s += "[G" + QByteArray::number(54 + k) + ":" + xyz(wcsOffset_[k]);
+        s += "[G28:" + xyz(0.0) + "[G30:" + xyz(0.0) + "[G92:" + xyz(g92Offset_);
         return s + "[TLO:0.000]\r\n[PRB:0.000,0.000,0.000:0]\r\nok\r\n";
     }
     if (c1 == 'H') {
@@ -230,6 +233,9 @@ QByteArray GrblEmulator::executeGcode(const QByteArray& line, bool jog) {
     unsigned words = 0; // letters seen
     Modal m = modal_;
     bool dwell = false, g53 = false, haveX = false, programEnd = false, pause = false;
+    int g10 = 0;     // 1: G10 (coordinate data), with L and P
+    int g92 = 0;     // 1: G92 set, 2: G92.1 clear
+    double l = -1.0; // L word
     double x = 0.0, p = 0.0, f = -1.0, s = -1.0;
     int motion = -1;
     auto setGroup = [&](Group g) {
@@ -270,6 +276,14 @@ QByteArray GrblEmulator::executeGcode(const QByteArray& line, bool jog) {
                     g = NonModal;
                     g53 = true;
                     break;
+                case 10:
+                    g = NonModal;
+                    g10 = 1;
+                    break;
+                case 92:
+                    g = NonModal;
+                    g92 = mantissa == 10 ? 2 : 1;
+                    break;
                 case 17:
                 case 18:
                 case 19:
@@ -296,6 +310,7 @@ QByteArray GrblEmulator::executeGcode(const QByteArray& line, bool jog) {
                 case 58:
                 case 59:
                     g = Wcs;
+                    m.wcs = iv - 54;
                     break;
                 case 61:
                     g = Path;
@@ -303,7 +318,7 @@ QByteArray GrblEmulator::executeGcode(const QByteArray& line, bool jog) {
                 default:
                     return err(20);
                 }
-                if (mantissa != 0 && !(iv == 91 && mantissa == 10))
+                if (mantissa != 0 && !((iv == 91 || iv == 92) && mantissa == 10))
                     return err(23);
             } else {
                 if (mantissa != 0)
@@ -378,12 +393,14 @@ QByteArray GrblEmulator::executeGcode(const QByteArray& line, bool jog) {
         case 'Y':
         case 'Z':
             break; // axes a turntable does not have: accepted, they move nothing
+        case 'L':
+            l = v;
+            break;
         case 'I':
         case 'J':
         case 'K':
-        case 'L':
         case 'R':
-            break; // only used by commands not supported here
+            break; // only used by commands not supported here (arcs)
         default:
             return err(20);
         }
@@ -398,12 +415,28 @@ QByteArray GrblEmulator::executeGcode(const QByteArray& line, bool jog) {
         if (!(words & axisWords))
             return err(26);
     }
-    if (dwell && !(words & (1u << ('P' - 'A'))))
+    const bool haveP = (words & (1u << ('P' - 'A'))) != 0;
+    if (dwell && !haveP)
         return err(28);
-    if (!dwell && (words & (1u << ('P' - 'A'))))
+    if (g10) {
+        // [G10 errors]: L missing (28) or not 2/20 (20), P missing (28) or not a system 0-6 (29), no axis
+        // (26).
+        if (l < 0.0 || !haveP)
+            return err(28);
+        if (l != 2.0 && l != 20.0)
+            return err(20);
+        if (p != std::trunc(p) || p > 6.0)
+            return err(29);
+        if (!(words & axisWords))
+            return err(26);
+    }
+    if (g92 == 1 && !(words & axisWords))
+        return err(26);
+    if (!dwell && !g10 && haveP)
         return err(36);
-    if (words & ((1u << ('I' - 'A')) | (1u << ('J' - 'A')) | (1u << ('K' - 'A')) | (1u << ('L' - 'A')) |
-                 (1u << ('R' - 'A'))))
+    if (!g10 && l >= 0.0)
+        return err(36);
+    if (words & ((1u << ('I' - 'A')) | (1u << ('J' - 'A')) | (1u << ('K' - 'A')) | (1u << ('R' - 'A'))))
         return err(36);
     if (motion >= 0)
         m.motion = motion;
@@ -421,16 +454,34 @@ QByteArray GrblEmulator::executeGcode(const QByteArray& line, bool jog) {
     // Spindle and coolant changes, dwells and program stops wait for the planner to empty (spindle_sync,
     // mc_dwell, protocol_buffer_synchronize); in check mode nothing waits.
     const bool spindleChange = m.spindle != modal_.spindle || (m.spindle != 5 && m.speed != modal_.speed);
-    const bool needsSync =
-        !jog && (dwell || spindleChange || m.coolant != modal_.coolant || programEnd || pause);
+    // G10 and G92 too (FORCE_BUFFER_SYNC_DURING_EEPROM_WRITE / _DURING_WCO_CHANGE, on by default).
+    const bool needsSync = !jog && (dwell || spindleChange || m.coolant != modal_.coolant || programEnd ||
+                                    pause || g10 || g92 || m.wcs != modal_.wcs);
     if (needsSync && state_ != State::Check && (!planner_.empty() || state_ == State::Run)) {
         wait_ = Wait::Sync;
         syncLine_ = line;
         return {};
     }
     // Execute, in Grbl's order: modes, then the motion, then program flow.
-    const double target = !haveX ? parserPos_ : (m.absolute || g53) ? x * unit : parserPos_ + x * unit;
-    const bool motionBlock = haveX && (jog || m.motion == 0 || m.motion == 1);
+    // Work coordinates: machine = work + the selected system's offset + G92's (G53: machine coordinates).
+    if (g10) {
+        const int sys = p == 0.0 ? m.wcs : static_cast<int>(p) - 1;
+        if (haveX)
+            wcsOffset_[sys] = l == 2.0 ? x * unit : parserPos_ - g92Offset_ - x * unit;
+        wcoCounter_ = 0;
+    } else if (g92 == 1) {
+        if (haveX)
+            g92Offset_ = parserPos_ - wcsOffset_[m.wcs] - x * unit;
+        wcoCounter_ = 0;
+    } else if (g92 == 2) {
+        g92Offset_ = 0.0;
+        wcoCounter_ = 0;
+    }
+    if (m.wcs != modal_.wcs)
+        wcoCounter_ = 0;
+    const double offset = g53 ? 0.0 : wcsOffset_[m.wcs] + g92Offset_;
+    const double target = !haveX ? parserPos_ : m.absolute || g53 ? x * unit + offset : parserPos_ + x * unit;
+    const bool motionBlock = haveX && !g10 && !g92 && (jog || m.motion == 0 || m.motion == 1);
     if (!jog) {
         modal_ = m;
         if (programEnd) {

@@ -76,7 +76,8 @@ QByteArray GrblEmulator::status() {
     const QByteArray zero = coord(0.0);
     QByteArray s = "<" + stateName().toLatin1();
     s += (mask & 1) ? "|MPos:" : "|WPos:";
-    s += coord(table_->position_deg()) + "," + zero + "," + zero;
+    const double wco = wcsOffset_[modal_.wcs] + g92Offset_;
+    s += coord(table_->position_deg() - ((mask & 1) ? 0.0 : wco)) + "," + zero + "," + zero;
     if (mask & 2)
         s += "|Bf:" + QByteArray::number(plannerBlocks - static_cast<int>(planner_.size())) + "," +
              QByteArray::number(rxBufferSize - rx_.size());
@@ -94,7 +95,7 @@ QByteArray GrblEmulator::status() {
         wcoCounter_ = busy ? 29 : 9;
         if (ovrCounter_ == 0)
             ovrCounter_ = 1;
-        s += "|WCO:" + zero + "," + zero + "," + zero;
+        s += "|WCO:" + coord(wco) + "," + zero + "," + zero;
     }
     if (ovrCounter_ > 0) {
         --ovrCounter_;
@@ -129,6 +130,7 @@ QByteArray GrblEmulator::softReset() {
     wait_ = Wait::None;
     syncLine_.clear();
     modal_ = Modal();
+    g92Offset_ = 0.0; // G54-G59 offsets live in EEPROM and survive; G92's does not
     parserPos_ = table_->position_deg();
     wcoCounter_ = ovrCounter_ = 0;
     QByteArray out;

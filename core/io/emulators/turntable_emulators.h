@@ -117,7 +117,7 @@ private:
     };
     struct Modal {
         bool absolute = true, inches = false;
-        int motion = 0, spindle = 5, coolant = 9;
+        int motion = 0, spindle = 5, coolant = 9, wcs = 0; // wcs: 0 = G54 ... 5 = G59
         double feed = 0.0, speed = 0.0;
     };
     QByteArray service();
@@ -138,9 +138,12 @@ private:
     GrblConfig config_;
     State state_ = State::Idle;
     Modal modal_;
-    double parserPos_ = 0.0; // where the parser thinks X is: the end of the last queued block
-    QByteArray rx_;          // the serial RX ring buffer
-    QByteArray line_;        // the line being assembled
+    double parserPos_ =
+        0.0; // where the parser thinks X is (machine coordinates): the last queued block's end
+    double wcsOffset_[6] = {0, 0, 0, 0, 0, 0}; // G54-G59 X offsets (G10 L2 / L20)
+    double g92Offset_ = 0.0;
+    QByteArray rx_;   // the serial RX ring buffer
+    QByteArray line_; // the line being assembled
     bool overflow_ = false, paren_ = false, semicolon_ = false;
     std::vector<Block> planner_; // front: the block being executed
     bool blockStarted_ = false;

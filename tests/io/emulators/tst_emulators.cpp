@@ -573,6 +573,42 @@ void TestEmulators::grblStreamingAndGcode() {
     QCOMPARE(c.line(), QByteArray("ok\r\n"));
     c.send("?");
     QVERIFY2(c.line().contains("|Bf:15,128|"), c.buffer().constData());
+    // Work coordinates (a sender's "zero here"): G10 L20 sets G54 so that here is 0, G92 offsets on top,
+    // reported as WCO on the next status report and in $#.
+    c.send("G10 L20 P1 X0\n");
+    QCOMPARE(c.line(), QByteArray("ok\r\n"));
+    c.send("?");
+    QVERIFY2(c.line().contains("MPos:30.000,0.000,0.000|Bf:15,128|FS:0,0|WCO:30.000,0.000,0.000"),
+             c.buffer().constData());
+    c.send("G90 G0 X10\n");
+    QCOMPARE(c.line(), QByteArray("ok\r\n"));
+    QVERIFY(grblStatusUntilIdle(c).startsWith("<Idle|MPos:40.000,"));
+    c.send("$#\n");
+    QCOMPARE(c.line(), QByteArray("[G54:30.000,0.000,0.000]\r\n"));
+    while (c.line() != "ok\r\n") {
+    }
+    c.send("G92 X0\n");
+    QCOMPARE(c.line(), QByteArray("ok\r\n"));
+    c.send("?");
+    QVERIFY2(c.line().contains("|WCO:40.000,0.000,0.000"), c.buffer().constData());
+    c.send("$10=2\n"); // WPos instead of MPos
+    QCOMPARE(c.line(), QByteArray("ok\r\n"));
+    c.send("?");
+    QVERIFY2(c.line().startsWith("<Idle|WPos:0.000,0.000,0.000|"), c.buffer().constData());
+    const QList<QPair<QByteArray, QByteArray>> wcsCases = {
+        {"G92.1", "ok"},
+        {"G10 L2 P1 X0", "ok"},
+        {"G10 L3 P1 X0", "error:20"},
+        {"G10 P1 X0", "error:28"},
+        {"G10 L2 P7 X0", "error:29"},
+        {"G92", "error:26"},
+        {"G0 L2 X1", "error:36"},
+        {"$10=3", "ok"},
+    };
+    for (const auto& tc : wcsCases) {
+        c.send(tc.first + "\n");
+        QCOMPARE(c.line(), tc.second + "\r\n");
+    }
     // Jog queue and feed hold during a jog (cancels it).
     c.send("$J=G91 X100 F600\n");
     QCOMPARE(c.line(), QByteArray("ok\r\n"));
