@@ -430,7 +430,9 @@ private slots:
             const QString dir = tmp.filePath(QStringLiteral("c%1").arg(accel));
             const Result r = cli({"run", "--plan", plan, "--sim", "--accel", accel, "--latitude", "29.5",
                                   "--session-dir", dir, "--json"});
-            QVERIFY2(r.exitCode == 0, r.err.constData());
+            // Two revolutions (20 s) of the paper's gyro carry no significant Earth-rate amplitude: the run
+            // may say so (issue #15) instead of a heading; the warning is what this test is about.
+            QVERIFY2(r.exitCode == 0 || r.err.contains("no Earth-rate signal"), r.err.constData());
             const bool warned = hasEvent(events(dir), "info", "warning: continuous rotation at");
             QCOMPARE(warned, QByteArray(accel) == "400");
         }
