@@ -102,8 +102,11 @@ int runRun(const QStringList& args) {
     experiment::ExperimentConfig c;
     if (!number(parser, "latitude", &c.latitude_deg))
         return fail(kCmd, QStringLiteral("--latitude must be a number"), UsageError);
-    if (!number(parser, "reconnect-timeout", &c.reconnectTimeoutS) || !(c.reconnectTimeoutS > 0))
-        return fail(kCmd, QStringLiteral("--reconnect-timeout must be a number > 0"), UsageError);
+    // Seconds become millisecond timers: a day at most keeps them far from overflowing.
+    if (!number(parser, "reconnect-timeout", &c.reconnectTimeoutS) || !(c.reconnectTimeoutS > 0) ||
+        c.reconnectTimeoutS > 86400.0)
+        return fail(kCmd, QStringLiteral("--reconnect-timeout must be a number of seconds in (0, 86400]"),
+                    UsageError);
     const experiment::PlanResult plan = experiment::loadPlanFileOrPreset(parser.value("plan"));
     if (!plan)
         return fail(kCmd, plan.error, BadInput);
@@ -209,8 +212,15 @@ int runRun(const QStringList& args) {
                          loop.quit();
                      });
     QString error;
-    if (!exp.start(&error))
-        return fail(kCmd, error, !exp.storageError().isEmpty() ? StorageError : sim ? Failure : DeviceError);
+    if (!exp.start(&error)) {
+        using SF = experiment::Experiment::StartFailure;
+        const SF why = exp.startFailure();
+        return fail(kCmd, error,
+                    why == SF::Storage  ? StorageError
+                    : why == SF::Input  ? BadInput
+                    : why == SF::Device ? DeviceError
+                                        : Failure);
+    }
     if (!quiet)
         printErr(QStringLiteral("run: recording to %1").arg(exp.sessionDir()));
     if (!exp.isFinished())

@@ -67,6 +67,13 @@ void Experiment::wireBench() {
     });
     auto onDevice = [this, seq, advance](const QString& name, io::DeviceState st, const QString& detail) {
         emit deviceStateChanged(name, st, detail);
+        const QString port = d->session.value(QStringLiteral("devices"))
+                                 .toObject()
+                                 .value(name)
+                                 .toObject()
+                                 .value(QStringLiteral("port"))
+                                 .toString();
+        seq->connectStatus(name, port, st == io::DeviceState::Connected, detail);
         bool& up = name == QLatin1String("turntable") ? d->tableUp : d->gyroUp;
         switch (st) {
         case io::DeviceState::Connected:

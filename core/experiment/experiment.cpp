@@ -9,8 +9,13 @@
 #include "core/recording/session_reader.h"
 
 #include <QDir>
+#include <QFile>
 #include <QJsonArray>
 #include <QTimer>
+
+#include <cerrno>
+#include <cstring>
+#include <sys/stat.h>
 
 namespace northseek::experiment {
 
@@ -63,6 +68,9 @@ QJsonObject Experiment::sessionJson() const {
 bool Experiment::isFinished() const {
     return d->finished;
 }
+Experiment::StartFailure Experiment::startFailure() const {
+    return d->startFailure;
+}
 QString Experiment::storageError() const {
     return d->storageError;
 }
@@ -90,7 +98,8 @@ void Experiment::abort(const QString& reason) {
 }
 
 bool Experiment::start(QString* error) {
-    auto failWith = [this, error](const QString& m) {
+    auto failWith = [this, error](StartFailure kind, const QString& m) {
+        d->startFailure = kind;
         if (error)
             *error = m;
         if (d->bench)
@@ -99,10 +108,10 @@ bool Experiment::start(QString* error) {
         return false;
     };
     if (seq_)
-        return failWith(QStringLiteral("this experiment was already started"));
+        return failWith(StartFailure::Internal, QStringLiteral("this experiment was already started"));
     const ExperimentConfig& c = config_;
     if (const std::string bad = northfinding::validateLatitude(c.latitude_deg); !bad.empty())
-        return failWith(QString::fromStdString(bad));
+        return failWith(StartFailure::Input, QString::fromStdString(bad));
 
     // Devices: the simulated bench on ptys (followed through stable links, which survive a hang-up), or
     // ports.
@@ -112,10 +121,11 @@ bool Experiment::start(QString* error) {
         QString e;
         const std::optional<SensorSpec> sensor = emulators::resolveSensor(c.sim.sensor, &e);
         if (!sensor)
-            return failWith(e);
+            return failWith(StartFailure::Input, e);
         d->linkDir = std::make_unique<QTemporaryDir>();
         if (!d->linkDir->isValid())
-            return failWith(QStringLiteral("cannot create a folder for the simulated bench's port links"));
+            return failWith(StartFailure::Internal,
+                            QStringLiteral("cannot create a folder for the simulated bench's port links"));
         emulators::SimulatedBench::Options o;
         o.turntableProtocol = c.sim.turntableProtocol;
         o.gyroProtocol = c.sim.gyroProtocol;
@@ -129,7 +139,7 @@ bool Experiment::start(QString* error) {
         o.linkDir = d->linkDir->path();
         d->bench = std::make_unique<emulators::SimulatedBench>(o);
         if (!d->bench->start(&e))
-            return failWith(QStringLiteral("simulated bench: %1").arg(e));
+            return failWith(StartFailure::Internal, QStringLiteral("simulated bench: %1").arg(e));
         dev.turntableProtocol = c.sim.turntableProtocol;
         dev.gyroProtocol = c.sim.gyroProtocol;
         dev.turntablePort = QDir(d->linkDir->path()).filePath(QStringLiteral("turntable"));
@@ -145,16 +155,33 @@ bool Experiment::start(QString* error) {
         QString e;
         const std::optional<SensorSpec> sensor = emulators::resolveSensor(spec, &e);
         if (!sensor)
-            return failWith(QStringLiteral("sensor: %1").arg(e));
+            return failWith(StartFailure::Input, QStringLiteral("sensor: %1").arg(e));
         sensorJson = recording::sensorJson(QString::fromStdString(sensor->name), spec, sensor->noise);
     }
+    // A real port that is not there fails now, naming it and the reason (not after the connect timeout).
+    if (!c.simulated)
+        for (const auto& [name, port] :
+             {std::pair<QString, QString>{QStringLiteral("turntable"), dev.turntablePort},
+              {QStringLiteral("gyro"), dev.gyroPort}}) {
+            struct stat st {};
+            if (::stat(QFile::encodeName(port).constData(), &st) != 0)
+                return failWith(StartFailure::Device,
+                                QStringLiteral("%1: port %2: %3")
+                                    .arg(name, port, QString::fromLocal8Bit(std::strerror(errno))));
+            if (!S_ISCHR(st.st_mode))
+                return failWith(StartFailure::Device,
+                                QStringLiteral("%1: port %2 is not a serial device (%3)")
+                                    .arg(name, port,
+                                         S_ISDIR(st.st_mode) ? QStringLiteral("a folder")
+                                                             : QStringLiteral("not a character device")));
+        }
     QString e;
     d->table = io::makeTurntable(dev.turntableProtocol, dev.turntablePort, dev.turntable, &e);
     if (!d->table)
-        return failWith(QStringLiteral("turntable: %1").arg(e));
+        return failWith(StartFailure::Device, QStringLiteral("turntable: %1").arg(e));
     d->gyro = io::makeGyroSource(dev.gyroProtocol, dev.gyroPort, dev.gyro, &e);
     if (!d->gyro)
-        return failWith(QStringLiteral("gyro: %1").arg(e));
+        return failWith(StartFailure::Device, QStringLiteral("gyro: %1").arg(e));
     devicesJson.insert(QStringLiteral("turntable"),
                        QJsonObject{{"protocol", dev.turntableProtocol}, {"port", dev.turntablePort}});
     devicesJson.insert(QStringLiteral("gyro"),
@@ -170,7 +197,7 @@ bool Experiment::start(QString* error) {
             : recording::newSessionDirName(c.outDir.isEmpty() ? QStringLiteral(".") : c.outDir);
     if (!d->writer.open(dir, d->session, samplesMetadata(c, d->session), &e)) {
         d->storageError = e;
-        return failWith(e);
+        return failWith(StartFailure::Storage, e);
     }
 
     Sequencer::Options so;

@@ -85,6 +85,9 @@ public:
     // Why the session could not be created or written ("…/samples.csv: No space left on device"); empty
     // while all is well. A write error stops the run (failed): what was written stays readable.
     QString storageError() const;
+    // What kind of thing made start() return false (the CLI's exit code follows it).
+    enum class StartFailure { None, Input, Device, Storage, Internal };
+    StartFailure startFailure() const;
 
 signals:
     void deviceStateChanged(const QString& device, northseek::io::DeviceState state, const QString& detail);

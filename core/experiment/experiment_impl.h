@@ -34,6 +34,7 @@ struct Experiment::Impl {
     HeadingEstimate result;
     bool finished = false;
     std::optional<NoiseModel> sensorNoise; // the recorded sensor's
+    StartFailure startFailure = StartFailure::None;
     QString storageError; // the session folder could not be created or written: the run stops on it
 };
 

@@ -8,7 +8,12 @@
 #include <QJsonParseError>
 #include <QStringList>
 
+#include <cerrno>
 #include <cmath>
+#include <cstring>
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 namespace northseek::experiment {
 
@@ -216,18 +221,56 @@ PlanResult parsePlan(const QByteArray& jsonText) {
 }
 
 PlanResult loadPlanFile(const QString& path) {
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly)) {
+    // Check the file type before opening: a FIFO would block the open, a device (/dev/zero) never end, and
+    // QFile::size() is 0 for both, so the size cap counts what is read.
+    constexpr qint64 kMaxPlanBytes = 16 * 1024 * 1024;
+    auto failWith = [&path](const QString& why) {
         PlanResult r;
-        r.error = QStringLiteral("%1: cannot open plan: %2").arg(path, f.errorString());
+        r.error = QStringLiteral("%1: cannot open plan: %2").arg(path, why);
         return r;
+    };
+    QByteArray bytes;
+    if (path.startsWith(QLatin1Char(':'))) { // a Qt resource (a preset)
+        QFile f(path);
+        if (!f.open(QIODevice::ReadOnly))
+            return failWith(f.errorString());
+        bytes = f.readAll();
+    } else {
+        const QByteArray name = QFile::encodeName(path);
+        struct stat st {};
+        if (::stat(name.constData(), &st) != 0)
+            return failWith(QString::fromLocal8Bit(std::strerror(errno)));
+        if (!S_ISREG(st.st_mode))
+            return failWith(QStringLiteral("not a regular file (%1)")
+                                .arg(S_ISFIFO(st.st_mode)  ? QStringLiteral("a FIFO")
+                                     : S_ISDIR(st.st_mode) ? QStringLiteral("a folder")
+                                                           : QStringLiteral("a device or socket")));
+        const int fd = ::open(name.constData(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+        if (fd < 0)
+            return failWith(QString::fromLocal8Bit(std::strerror(errno)));
+        char buf[65536];
+        for (;;) {
+            const ssize_t n = ::read(fd, buf, sizeof buf);
+            if (n < 0 && errno == EINTR)
+                continue;
+            if (n < 0) {
+                const int err = errno;
+                ::close(fd);
+                return failWith(QString::fromLocal8Bit(std::strerror(err)));
+            }
+            if (n == 0)
+                break;
+            bytes.append(buf, n);
+            if (bytes.size() > kMaxPlanBytes) {
+                ::close(fd);
+                PlanResult r;
+                r.error = QStringLiteral("%1: not a plan (larger than 16 MB)").arg(path);
+                return r;
+            }
+        }
+        ::close(fd);
     }
-    if (f.size() > 16 * 1024 * 1024) {
-        PlanResult r;
-        r.error = QStringLiteral("%1: not a plan (larger than 16 MB)").arg(path);
-        return r;
-    }
-    PlanResult r = parsePlan(f.readAll());
+    PlanResult r = parsePlan(bytes);
     if (!r)
         r.error = QStringLiteral("%1: %2").arg(path, r.error);
     else if (r.plan->name.isEmpty())

@@ -23,6 +23,16 @@ constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 bool phaseOver(double t, double t0, double length, double dt) {
     return t - t0 + dt >= length - 0.5 * dt - 1e-9;
 }
+
+// Host seconds as a QTimer interval: clamped to [0, INT_MAX] ms (about 24.8 days), so a huge timeout never
+// overflows into a negative interval (which would never fire).
+int timerMs(double seconds) {
+    const double ms = seconds * 1000.0;
+    if (!(ms > 0.0))
+        return 0;
+    return ms >= static_cast<double>(std::numeric_limits<int>::max()) ? std::numeric_limits<int>::max()
+                                                                      : static_cast<int>(ms);
+}
 } // namespace
 
 Sequencer::Sequencer(const Plan& plan, const Options& options, QObject* parent)
@@ -31,6 +41,10 @@ Sequencer::Sequencer(const Plan& plan, const Options& options, QObject* parent)
     connect(&deadline_, &QTimer::timeout, this, [this] {
         if (isFinished())
             return;
+        if (state_ == State::Connecting) {
+            fail(connectTimeoutMessage());
+            return;
+        }
         if (state_ == State::Moving && step_ >= 0) // name where the table got to, not where it was
             fail(QStringLiteral("turntable did not reach %1 deg within %2 s (at %3 deg)")
                      .arg(steps_[static_cast<size_t>(step_)].table_deg, 0, 'f', 3)
@@ -131,7 +145,7 @@ void Sequencer::start() {
                                .arg(planGyroTimeS(plan_)));
     setState(State::Connecting);
     deadlineWhat_ = QStringLiteral("devices did not connect within %1 s").arg(opt_.connectTimeoutS);
-    deadline_.start(static_cast<int>(opt_.connectTimeoutS * 1000.0));
+    deadline_.start(timerMs(opt_.connectTimeoutS));
 }
 
 void Sequencer::homingStarted() {
@@ -139,7 +153,7 @@ void Sequencer::homingStarted() {
         return;
     setState(State::Homing);
     deadlineWhat_ = QStringLiteral("turntable did not finish homing within %1 s").arg(opt_.moveTimeoutS);
-    deadline_.start(static_cast<int>(opt_.moveTimeoutS * 1000.0));
+    deadline_.start(timerMs(opt_.moveTimeoutS));
 }
 
 void Sequencer::devicesConnected() {
@@ -169,7 +183,7 @@ void Sequencer::beginStep(int step) {
     setState(State::Moving);
     raise(EventKind::Move, QStringLiteral("move to %1 deg").arg(s.table_deg, 0, 'f', 3), step);
     emit progress(step, static_cast<int>(steps_.size()), elapsedS(), remainingS());
-    deadline_.start(static_cast<int>(opt_.moveTimeoutS * 1000.0));
+    deadline_.start(timerMs(opt_.moveTimeoutS));
     emit moveRequested(s.table_deg);
 }
 
@@ -555,6 +569,39 @@ void Sequencer::dataGap(double, qint64 missedSamples) {
         driverMissed_ += missedSamples;
 }
 
+void Sequencer::connectStatus(const QString& device, const QString& port, bool up, const QString& detail) {
+    for (auto& [name, st] : connectStatus_)
+        if (name == device) {
+            st.port = port;
+            st.up = up;
+            if (!detail.isEmpty() || up)
+                st.detail = detail;
+            return;
+        }
+    connectStatus_.push_back({device, ConnectStatus{port, detail, up}});
+}
+
+QString Sequencer::connectTimeoutMessage() const {
+    QStringList down;
+    for (const auto& [name, st] : connectStatus_) {
+        if (st.up)
+            continue;
+        // "opening PORT" is what the link says before the first attempt; still saying it means the port
+        // opened and the driver never identified the device.
+        const bool silent = st.detail.isEmpty() || st.detail.startsWith(QLatin1String("opening "));
+        down << QStringLiteral("%1 on %2: %3")
+                    .arg(name, st.port,
+                         silent ? QStringLiteral(
+                                      "the port opened, but nothing that arrived identified the device "
+                                      "(wrong device, protocol or baud rate, or no device powered?)")
+                                : st.detail);
+    }
+    QString m = QStringLiteral("devices did not connect within %1 s").arg(opt_.connectTimeoutS);
+    if (!down.isEmpty())
+        m += QStringLiteral(": ") + down.join(QStringLiteral("; "));
+    return m;
+}
+
 void Sequencer::note(EventKind kind, const QString& message) {
     raise(kind, message, step_);
 }
@@ -590,7 +637,7 @@ void Sequencer::deviceLost(const QString& device, const QString& reason) {
         raise(EventKind::Fault, QStringLiteral("%1 lost while homing: %2").arg(device, reason));
         setState(State::Connecting);
         deadlineWhat_ = QStringLiteral("devices did not connect within %1 s").arg(opt_.connectTimeoutS);
-        deadline_.start(static_cast<int>(opt_.connectTimeoutS * 1000.0));
+        deadline_.start(timerMs(opt_.connectTimeoutS));
         return;
     }
     lost_.insert(device);
@@ -601,7 +648,7 @@ void Sequencer::deviceLost(const QString& device, const QString& reason) {
                         .arg(device)
                         .arg(opt_.reconnectTimeoutS)
                         .arg(reason);
-    deadline_.start(static_cast<int>(opt_.reconnectTimeoutS * 1000.0));
+    deadline_.start(timerMs(opt_.reconnectTimeoutS));
 }
 
 void Sequencer::deviceRestored(const QString& device) {

@@ -101,6 +101,9 @@ public slots:
     // missing samples), so this only counts what drivers reported; the gap policy acts on t_s.
     void dataGap(double t_s, qint64 missedSamples);
     qint64 driverReportedMissing() const { return driverMissed_; }
+    // While connecting: what a device last said ("cannot open /dev/ttyUSB0: Permission denied"); empty once
+    // it is up. The connect timeout names every device still down, its port and this.
+    void connectStatus(const QString& device, const QString& port, bool up, const QString& detail);
     // An event from elsewhere (driver warnings), stamped with the experiment clock and the current position.
     void note(northseek::stream::EventKind kind, const QString& message);
 
@@ -165,6 +168,12 @@ private:
     int positionsDone_ = 0;
     HeadingEstimate estimate_;
     QString finishMessage_;
+    struct ConnectStatus {
+        QString port, detail;
+        bool up = false;
+    };
+    std::vector<std::pair<QString, ConnectStatus>> connectStatus_; // in the order devices reported
+    QString connectTimeoutMessage() const;
     QTimer deadline_; // connect / reconnect / move timeouts, host time
     QString deadlineWhat_;
 };

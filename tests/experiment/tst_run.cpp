@@ -8,6 +8,7 @@
 #include "core/recording/session_reader.h"
 
 #include <QDir>
+#include <QElapsedTimer>
 #include <QFile>
 #include <QFileInfo>
 #include <QJsonArray>
@@ -22,6 +23,7 @@
 #include <cmath>
 #include <csignal>
 #include <sys/resource.h>
+#include <sys/stat.h>
 
 using namespace northseek;
 
@@ -128,6 +130,64 @@ private slots:
     // Storage errors are loud (issue #14): writes that fail mid-run (RLIMIT_FSIZE in the child: EFBIG, as a
     // full disk gives ENOSPC) stop the run with exit 5 and one line naming the file and the reason; what was
     // written stays readable by allan and session.json is valid JSON. A file as --out: exit 5, the reason.
+    // Hostile inputs end within seconds with one line and the documented code (issue #14): a FIFO or a device
+    // as plan or sensor (a FIFO open would block, /dev/zero never ends), absurd or mistyped noise models, an
+    // overflowing timeout, a missing port (named, with the system's reason, at once).
+    void hostileInputsFailCleanly() {
+        QTemporaryDir tmp;
+        const QByteArray fifo = QFile::encodeName(tmp.filePath("fifo"));
+        QVERIFY(::mkfifo(fifo.constData(), 0600) == 0);
+        auto writeFile = [&](const char* name, const QByteArray& text) {
+            QFile f(tmp.filePath(name));
+            f.open(QIODevice::WriteOnly);
+            f.write(text);
+            return tmp.filePath(name);
+        };
+        const QString huge = writeFile("huge.json", R"({"name": "x", "noise": {"arw_deg_per_sqrt_h": 0.4,
+                                                        "bias_instability_deg_per_h": 1e200}})");
+        const QString array = writeFile("array.json", R"({"name": "x", "noise": [1, 2]})");
+        const QString negative =
+            writeFile("neg.json", R"({"name": "x", "noise": {"arw_deg_per_sqrt_h": -1}})");
+        const QString out = tmp.filePath("out");
+        const QStringList base{"run", "--sim", "--latitude", "29.5", "--out", out, "--quiet"};
+        struct Case {
+            QStringList args;
+            int code;
+            const char* says;
+        };
+        const Case cases[] = {
+            {{"--plan", QString::fromLocal8Bit(fifo)}, 3, "a FIFO"},
+            {{"--plan", "/dev/zero"}, 3, "not a regular file"},
+            {{"--plan", "four-position", "--sensor", QString::fromLocal8Bit(fifo)}, 3, "a FIFO"},
+            {{"--plan", "four-position", "--sensor", "/dev/zero"}, 3, "not a regular file"},
+            {{"--plan", "four-position", "--sim-sensor", "/dev/zero"}, 3, "not a regular file"},
+            {{"--plan", "four-position", "--sensor", huge}, 3, "'bias_instability_deg_per_h' = 1e+200"},
+            {{"--plan", "four-position", "--sensor", array}, 3, "'noise' must be an object"},
+            {{"--plan", "four-position", "--sensor", negative}, 3, "'arw_deg_per_sqrt_h' = -1"},
+            {{"--plan", "four-position", "--reconnect-timeout", "3000000"}, 2, "--reconnect-timeout"},
+        };
+        for (const Case& c : cases) {
+            QElapsedTimer clock;
+            clock.start();
+            const Result r = cli(base + c.args, 10000);
+            QVERIFY2(r.exitCode == c.code, qPrintable(c.args.join(' ') + ": " + QString::fromUtf8(r.err)));
+            QVERIFY2(r.err.count('\n') == 1 && r.err.contains(c.says), r.err.constData());
+            QVERIFY(clock.elapsed() < 10000);
+        }
+        QVERIFY(!QFileInfo::exists(out) || QDir(out).isEmpty()); // nothing recorded for a refused run
+
+        QElapsedTimer clock;
+        clock.start();
+        const Result r = cli({"run", "--plan", "four-position", "--turntable", tmp.filePath("ttyNOPE"),
+                              "--gyro", "/dev/ptmx", "--latitude", "29.5", "--out", out, "--quiet"},
+                             15000);
+        QCOMPARE(r.exitCode, 4);
+        QVERIFY(clock.elapsed() < 10000);
+        QVERIFY2(r.err.contains("turntable: port " + QFile::encodeName(tmp.filePath("ttyNOPE")) +
+                                ": No such file or directory"),
+                 r.err.constData());
+    }
+
     void storageErrorsAreLoud() {
         QTemporaryDir tmp;
         const QString dir = tmp.filePath("s");
@@ -423,7 +483,7 @@ private slots:
                                        QJsonObject{{"name", "short rotation"},
                                                    {"scheme", "continuous"},
                                                    {"positions_deg", QJsonArray{0}},
-                                                   {"rate_dps", 36},
+                                                   {"rate_dps", 24}, // the simulated Zaber's maximum is 30
                                                    {"revolutions", 2},
                                                    {"settle_s", 1}});
         for (const char* accel : {"400", "5"}) {

@@ -6,7 +6,12 @@
 #include <QJsonObject>
 #include <QSet>
 
+#include <cerrno>
 #include <cmath>
+#include <cstring>
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 namespace northseek::emulators {
 
@@ -23,6 +28,76 @@ bool readNumber(const QJsonObject& obj, const char* key, double* target, QString
         return false;
     }
     *target = v.toDouble();
+    return true;
+}
+
+// Reads obj[key] (a noise term) into *target when present: a finite number >= 0 and at most `upper` (in the
+// key's unit), so that an absurd model (1e200 deg/h) is refused here, by name, not deep inside a fit.
+bool readTerm(const QJsonObject& obj, const char* key, double upper, double* target, QString* error) {
+    if (!readNumber(obj, key, target, error))
+        return false;
+    if (!(*target >= 0.0) || *target > upper) {
+        if (error)
+            *error = QStringLiteral("sensor JSON: noise term '%1' = %2 is out of range (0 ... %3)")
+                         .arg(QLatin1String(key))
+                         .arg(*target, 0, 'g', 6)
+                         .arg(upper, 0, 'g', 6);
+        return false;
+    }
+    return true;
+}
+
+// A sensor file is small and regular: a FIFO would block the open, a device (/dev/zero) never end.
+constexpr qint64 kMaxSensorFileBytes = 4 * 1024 * 1024;
+bool readSmallRegularFile(const QString& path, QByteArray* out, QString* error) {
+    if (path.startsWith(QLatin1Char(':'))) { // a Qt resource (a preset)
+        QFile f(path);
+        if (!f.open(QIODevice::ReadOnly)) {
+            *error = f.errorString();
+            return false;
+        }
+        *out = f.readAll();
+        return true;
+    }
+    const QByteArray name = QFile::encodeName(path);
+    struct stat st {};
+    if (::stat(name.constData(), &st) != 0) {
+        *error = QString::fromLocal8Bit(std::strerror(errno));
+        return false;
+    }
+    if (!S_ISREG(st.st_mode)) {
+        *error = QStringLiteral("not a regular file (%1)")
+                     .arg(S_ISFIFO(st.st_mode)  ? QStringLiteral("a FIFO")
+                          : S_ISDIR(st.st_mode) ? QStringLiteral("a folder")
+                                                : QStringLiteral("a device or socket"));
+        return false;
+    }
+    const int fd = ::open(name.constData(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+    if (fd < 0) {
+        *error = QString::fromLocal8Bit(std::strerror(errno));
+        return false;
+    }
+    out->clear();
+    char buf[65536];
+    for (;;) {
+        const ssize_t n = ::read(fd, buf, sizeof buf);
+        if (n < 0 && errno == EINTR)
+            continue;
+        if (n < 0) {
+            *error = QString::fromLocal8Bit(std::strerror(errno));
+            ::close(fd);
+            return false;
+        }
+        if (n == 0)
+            break;
+        out->append(buf, n);
+        if (out->size() > kMaxSensorFileBytes) {
+            *error = QStringLiteral("not a sensor file (larger than %1 MB)").arg(kMaxSensorFileBytes >> 20);
+            ::close(fd);
+            return false;
+        }
+    }
+    ::close(fd);
     return true;
 }
 
@@ -106,6 +181,18 @@ std::optional<SensorSpec> sensorSpecFromJson(const QByteArray& json, QString* er
     for (const auto& [key, target] : numbers)
         if (!readNumber(o, key, target, error))
             return std::nullopt;
+    for (const char* key : {"name", "preset", "description"})
+        if (o.contains(QLatin1String(key)) && !o.value(QLatin1String(key)).isString()) {
+            if (error)
+                *error = QStringLiteral("sensor JSON: '%1' must be a string").arg(QLatin1String(key));
+            return std::nullopt;
+        }
+    for (const char* key : {"noise", "temperature"})
+        if (o.contains(QLatin1String(key)) && !o.value(QLatin1String(key)).isObject()) {
+            if (error)
+                *error = QStringLiteral("sensor JSON: '%1' must be an object").arg(QLatin1String(key));
+            return std::nullopt;
+        }
     if (o.contains(QLatin1String("noise"))) {
         const QJsonObject n = o.value(QLatin1String("noise")).toObject();
         static const QSet<QString> keys{
@@ -114,14 +201,20 @@ std::optional<SensorSpec> sensorSpecFromJson(const QByteArray& json, QString* er
             QStringLiteral("rate_ramp_deg_per_h2")};
         if (!onlyKeys(n, keys, QStringLiteral(" in \"noise\""), error))
             return std::nullopt;
-        const std::pair<const char*, double*> nn[] = {
-            {"quantization_deg", &s.noise.quantization_deg},
-            {"arw_deg_per_sqrt_h", &s.noise.arw_deg_per_sqrt_h},
-            {"bias_instability_deg_per_h", &s.noise.bias_instability_deg_per_h},
-            {"rrw_deg_per_h_per_sqrt_h", &s.noise.rrw_deg_per_h_per_sqrt_h},
-            {"rate_ramp_deg_per_h2", &s.noise.rate_ramp_deg_per_h2}};
-        for (const auto& [key, target] : nn)
-            if (!readNumber(n, key, target, error))
+        // Upper bounds far beyond any gyro that could find north (the Earth turns 15 deg/h; a consumer MEMS
+        // part has ARW ~1 deg/sqrt(h) and B ~10 deg/h), yet small enough that every fit stays finite.
+        struct Term {
+            const char* key;
+            double upper;
+            double* target;
+        };
+        const Term nn[] = {{"quantization_deg", 100.0, &s.noise.quantization_deg},
+                           {"arw_deg_per_sqrt_h", 1e4, &s.noise.arw_deg_per_sqrt_h},
+                           {"bias_instability_deg_per_h", 1e5, &s.noise.bias_instability_deg_per_h},
+                           {"rrw_deg_per_h_per_sqrt_h", 1e5, &s.noise.rrw_deg_per_h_per_sqrt_h},
+                           {"rate_ramp_deg_per_h2", 1e6, &s.noise.rate_ramp_deg_per_h2}};
+        for (const Term& t : nn)
+            if (!readTerm(n, t.key, t.upper, t.target, error))
                 return std::nullopt;
     }
     if (o.contains(QLatin1String("temperature"))) {
@@ -150,14 +243,14 @@ std::optional<SensorSpec> sensorSpecFromJson(const QByteArray& json, QString* er
 }
 
 std::optional<SensorSpec> sensorSpecFromJsonFile(const QString& path, QString* error) {
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly)) {
+    QByteArray bytes;
+    QString err;
+    if (!readSmallRegularFile(path, &bytes, &err)) {
         if (error)
-            *error = QStringLiteral("cannot read sensor file %1: %2").arg(path, f.errorString());
+            *error = QStringLiteral("cannot read sensor file %1: %2").arg(path, err);
         return std::nullopt;
     }
-    QString err;
-    auto s = sensorSpecFromJson(f.readAll(), &err);
+    auto s = sensorSpecFromJson(bytes, &err);
     if (!s && error)
         *error = QStringLiteral("%1: %2").arg(path, err);
     return s;
