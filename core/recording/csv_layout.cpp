@@ -37,6 +37,12 @@ bool readToFirstLine(QFile& file, std::uint64_t end, std::map<std::string, std::
     long line = 1;
     first.next = end;
     const bool ok = RangeReader(file, 0, end, buffer).lines([&](std::string_view text, std::uint64_t at) {
+        // A UTF-8 byte-order mark (spreadsheets write one) is not part of the first line: without this the
+        // header's first name is not "t_s", or a header-less first sample does not parse.
+        if (at == 0 && text.size() >= 3 && text.substr(0, 3) == "\xEF\xBB\xBF") {
+            text.remove_prefix(3);
+            at = 3;
+        }
         const std::string_view t = trim(text);
         if (!t.empty() && t.front() == '#') {
             addMetadata(t, metadata);

@@ -20,6 +20,7 @@
 #include <charconv>
 #include <limits>
 #include <optional>
+#include <sys/stat.h>
 
 namespace northseek::recording {
 
@@ -135,6 +136,11 @@ std::variant<GyroLog, LogError> readGyroLog(const std::string& pathIn, const Rea
     }
     const std::string& path = log.path;
 
+    // Only a regular file: a FIFO would block the open for ever, a device (/dev/zero) never end.
+    if (struct stat st{}; ::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
+        return makeError(path, 0,
+                         S_ISFIFO(st.st_mode) ? "not a regular file (a FIFO)"
+                                              : "not a regular file (a device, socket or folder)");
     QFile file(QString::fromStdString(path));
     if (!file.open(QIODevice::ReadOnly))
         return makeError(path, 0, "cannot open: " + file.errorString().toStdString());

@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include <sys/stat.h>
+
 using namespace northseek;
 using namespace northseek::recording;
 
@@ -46,6 +48,41 @@ class TestGyroLog : public QObject {
     }
 
 private slots:
+    // A UTF-8 byte-order mark changes nothing: with a header (t_s still recognised), with metadata first, and
+    // as the first bytes of a header-less column of numbers (the first value is a sample, not a header).
+    void byteOrderMarkChangesNothing() {
+        const QByteArray bom("\xEF\xBB\xBF");
+        const QByteArray body = "t_s,rate_dps\n0,1\n0.01,2\n0.02,3\n";
+        const GyroLog a = ok(readGyroLog(write("plain.csv", body)));
+        const GyroLog b = ok(readGyroLog(write("bom.csv", bom + body)));
+        QVERIFY(b.hasTime);
+        QCOMPARE(b.samples.size(), a.samples.size());
+        for (size_t i = 0; i < a.samples.size(); ++i) {
+            QCOMPARE(b.samples[i].t_s, a.samples[i].t_s);
+            QCOMPARE(b.samples[i].rate_dps, a.samples[i].rate_dps);
+        }
+        const GyroLog m = ok(readGyroLog(write("bommeta.csv", bom + "# latitude_deg: 12.5\n" + body)));
+        QCOMPARE(metadataNumber(m, "latitude_deg"), 12.5);
+        QCOMPARE(m.samples.size(), std::size_t(3));
+        ReadOptions o;
+        o.rateHz = 10;
+        const GyroLog n = ok(readGyroLog(write("bomlone.csv", bom + "7\n8\n9\n"), o));
+        QCOMPARE(n.samples.size(), std::size_t(3));
+        QCOMPARE(n.samples[0].rate_dps, 7.0);
+    }
+
+    // A FIFO or a device is refused at once (opening a FIFO would block for ever; /dev/zero never ends).
+    void nonRegularFilesAreRefused() {
+        const QByteArray fifo = QFile::encodeName(dir_.filePath("fifo"));
+        QVERIFY(::mkfifo(fifo.constData(), 0600) == 0);
+        for (const std::string& p : {fifo.toStdString(), std::string("/dev/zero")}) {
+            const auto r = readGyroLog(p);
+            QVERIFY(std::holds_alternative<LogError>(r));
+            QVERIFY2(std::get<LogError>(r).problem.find("not a regular file") != std::string::npos,
+                     std::get<LogError>(r).message.c_str());
+        }
+    }
+
     void fullColumns() {
         const auto p = write("full.csv", "# latitude_deg: 29.5\n# sensor: scc1300\n"
                                          "t_s,rate_dps,table_deg,temp_c,phase,position\n"
