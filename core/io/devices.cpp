@@ -2,6 +2,7 @@
 
 #include "core/io/drivers/grbl_turntable.h"
 #include "core/io/drivers/line_gyro.h"
+#include "core/io/drivers/smc100_turntable.h"
 #include "core/io/drivers/threaded_devices.h"
 #include "core/io/drivers/vectornav_gyro.h"
 #include "core/io/drivers/zaber_turntable.h"
@@ -11,7 +12,7 @@
 namespace northseek::io {
 
 QStringList turntableProtocols() {
-    return {QStringLiteral("zaber"), QStringLiteral("grbl")};
+    return {QStringLiteral("zaber"), QStringLiteral("grbl"), QStringLiteral("smc100")};
 }
 QStringList gyroProtocols() {
     return {QStringLiteral("gyr"), QStringLiteral("vectornav"), QStringLiteral("csv"),
@@ -43,8 +44,10 @@ std::unique_ptr<Turntable> makeTurntable(const QString& protocol, const QString&
     std::unique_ptr<TurntableDriver> driver;
     if (protocol == QLatin1String("zaber"))
         driver = std::make_unique<ZaberTurntable>(portPath, settings);
-    else
+    else if (protocol == QLatin1String("grbl"))
         driver = std::make_unique<GrblTurntable>(portPath, settings);
+    else
+        driver = std::make_unique<Smc100Turntable>(portPath, settings);
     return std::make_unique<ThreadedTurntable>(std::move(driver));
 }
 

@@ -392,6 +392,61 @@ private slots:
         QVERIFY(table->status().homed);
     }
 
+    // Newport SMC100 + URS (issue #18): identified, NOT REFERENCED until homed, moves to the nearest
+    // equivalent of a target, refusals (half the moves, TE 'D') retried; no velocity mode.
+    void smc100HomeMoveAndRefusals() {
+        QTemporaryDir dir;
+        emulators::SimulatedBench::Options o;
+        o.turntableProtocol = QStringLiteral("smc100");
+        o.sensor = whiteFog(50.0);
+        o.accel = 10.0;
+        o.linkDir = dir.path();
+        o.table.power_up_offset_deg = 40.0;
+        o.faults = QStringList{QStringLiteral("turntable-reject-moves=0.5")};
+        emulators::SimulatedBench bench(o);
+        QString err;
+        QVERIFY2(bench.start(&err), qPrintable(err));
+        TurntableSettings ts;
+        ts.pollHz = 10.0;
+        auto table =
+            makeTurntable(QStringLiteral("smc100"), dir.filePath(QStringLiteral("turntable")), ts, &err);
+        QVERIFY2(table, qPrintable(err));
+        QStringList errors;
+        connect(table.get(), &Turntable::error, this, [&](const QString& m) { errors << m; });
+        QSignalSpy finished(table.get(), &Turntable::moveFinished);
+        table->open();
+        QTRY_VERIFY_WITH_TIMEOUT(table->state() == DeviceState::Connected, 5000);
+        QCOMPARE(table->identity().model, QStringLiteral("Newport SMC100"));
+        QCOMPARE(table->identity().serial, QStringLiteral("URS100BCC"));
+        QVERIFY(!table->status().homed);
+        table->moveAbsolute(90.0); // not referenced: refused with the manual's sentence
+        QTRY_COMPARE_WITH_TIMEOUT(errors.size(), 1, 5000);
+        QVERIFY2(errors[0].contains(QStringLiteral("not allowed in NOT REFERENCED state (TE H)")),
+                 qPrintable(errors[0]));
+        table->home();
+        QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 10000);
+        QVERIFY(table->status().homed);
+        QVERIFY(std::fabs(table->position()) < 1e-3);
+        const double targets[] = {90.0, 270.0, 180.0, 0.0};
+        const double expected[] = {90.0, 270.0, 180.0, 0.0}; // 180 away is a tie: the positive way
+        for (int i = 0; i < 4; ++i) {
+            table->moveAbsolute(targets[i]);
+            QTRY_COMPARE_WITH_TIMEOUT(finished.count(), i + 2, 10000);
+            QCOMPARE(errors.size(), 1);
+            QVERIFY2(std::fabs(table->position() - expected[i]) < 1e-3,
+                     qPrintable(QString::number(table->position())));
+        }
+        table->moveAbsolute(300.0); // the nearest equivalent: -60
+        QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 6, 10000);
+        QVERIFY2(std::fabs(table->position() + 60.0) < 1e-3, qPrintable(QString::number(table->position())));
+        table->moveRelative(30.0);
+        QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 7, 10000);
+        QVERIFY(std::fabs(table->position() + 30.0) < 1e-3);
+        table->rotateAt(5.0);
+        QTRY_COMPARE_WITH_TIMEOUT(errors.size(), 2, 2000);
+        QVERIFY(errors[1].contains(QStringLiteral("no constant-velocity mode")));
+    }
+
     void vectorNavHangupReconnects() {
         QTemporaryDir dir;
         emulators::SimulatedBench::Options o;
