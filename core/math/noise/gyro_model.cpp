@@ -53,6 +53,7 @@ double GyroModel::rateAt(double t, double table_deg, double table_rate_dps) {
     double dt = 1.0 / spec_.rate_hz;
     if (started_ && t > last_t_)
         dt = t - last_t_;
+    const bool first = !started_;
     started_ = true;
     last_t_ = t;
 
@@ -79,6 +80,15 @@ double GyroModel::rateAt(double t, double table_deg, double table_rate_dps) {
 
     double out = (1.0 + spec_.scale_factor_ppm * 1e-6) * (g.earth_dps + g.table_leak_dps) + g.bias_dps +
                  g.white_dps + g.quantization_dps;
+    // One-pole low-pass, the exact discretisation of dy/dt = 2 pi fc (x - y) for x held over dt:
+    //   y_k = y_{k-1} + a (x_k - y_{k-1}),  a = 1 - exp(-2 pi fc dt)
+    // (unit gain at DC; on white input of variance s^2 the output variance is s^2 a / (2 - a)). Started at
+    // the first input, so there is no turn-on transient.
+    if (spec_.lowpass_hz > 0.0) {
+        const double a = 1.0 - std::exp(-2.0 * units::pi * spec_.lowpass_hz * dt);
+        lowpass_state_ = first ? out : lowpass_state_ + a * (out - lowpass_state_);
+        out = lowpass_state_;
+    }
     // Rounded to the output word, which saturates at the largest code inside the range.
     if (spec_.lsb_dps > 0.0) {
         double codes = std::round(out / spec_.lsb_dps);

@@ -54,6 +54,7 @@ private:
     double last_quant_err_deg_ = 0.0;
     double last_t_ = 0.0;
     bool started_ = false;
+    double lowpass_state_ = 0.0; // output of the on-chip low-pass (spec.lowpass_hz)
     GyroTruth truth_;
 };
 

@@ -38,6 +38,10 @@ struct SensorSpec {
     // off.
     double flicker_tau_min_s = 1.0;
     double flicker_tau_max_s = 1.0e5;
+    // On-chip anti-alias / decimation filter, modelled as one first-order low-pass of this -3 dB bandwidth
+    // (Hz) on the analogue rate before the output word; 0: none. Real parts (issue #15) bend the shortest
+    // taus of the Allan curve this way.
+    double lowpass_hz = 0.0;
 };
 
 // `scc1300` (the paper's SCC1300-D02), `adis16495` (ADIS16495-1), `fog` (tactical FOG class). Presets carry

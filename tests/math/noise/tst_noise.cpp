@@ -78,6 +78,7 @@ private slots:
     void scaleFactorMisalignmentTilt();
     void lsbAndRange();
     void allanFitRecoversPreset();
+    void onChipLowPass();
 
     void turntableTrapezoid();
     void turntableSlicingIndependent();
@@ -490,6 +491,55 @@ void TestNoise::turntableIndexingErrorAndLimits() {
     l.advance(10.0);
     QVERIFY(l.limitHit());
     QVERIFY(std::fabs(l.position_deg() - 100.0) <= step); // stopped at the limit, read in whole microsteps
+}
+
+// The on-chip low-pass (issue #15 Build 6): white noise of per-sample sigma s through y_k = y_{k-1} + a (x_k
+// - y_{k-1}), a = 1 - exp(-2 pi fc tau0), has variance s^2 a / (2 - a) (sum of a^2 (1 - a)^(2k)); the Allan
+// deviation far above 1 / fc is the white one (the filter has unit DC gain), well below it it is reduced; the
+// Earth-rate signal passes unchanged; lowpass_hz = 0 is the unfiltered output bit for bit.
+void TestNoise::onChipLowPass() {
+    SensorSpec spec;
+    spec.noise.arw_deg_per_sqrt_h = 0.45;
+    spec.rate_hz = 100.0;
+    spec.lowpass_hz = 5.0;
+    QVERIFY(validateSensorSpec(spec).empty());
+    const long n = 400000;
+    noise::GyroModel g(spec, 0.0, 29.5, 11);
+    std::vector<double> y(static_cast<std::size_t>(n));
+    for (long i = 0; i < n; ++i)
+        y[static_cast<std::size_t>(i)] = g.rateAt(i / spec.rate_hz, 90.0, 0.0); // axis east: no Earth rate
+    const double mean = std::accumulate(y.begin(), y.end(), 0.0) / n;
+    double var = 0.0;
+    for (double v : y)
+        var += (v - mean) * (v - mean);
+    var /= n - 1;
+    const double s = units::degPerSqrtHToDegPerSqrtS(0.45) * std::sqrt(spec.rate_hz);
+    const double a = 1.0 - std::exp(-2.0 * units::pi * 5.0 / spec.rate_hz);
+    const double expected = s * s * a / (2.0 - a);
+    // Correlated samples: n_eff ~ n a / (2 - a) / ... ; 3 % is many sigma of the estimate here.
+    QVERIFY2(std::fabs(var / expected - 1.0) < 0.03, qPrintable(QString::number(var / expected)));
+    const auto c = allan::allanDeviation(y, 0.01, {1, 1000}, allan::Deviation::OADEV);
+    const double white = units::degPerSqrtHToDegPerSqrtS(0.45);
+    QVERIFY(c.dev[0] < 0.5 * white / std::sqrt(0.01));                     // 10 ms clusters: filtered away
+    QVERIFY(std::fabs(c.dev[1] / (white / std::sqrt(10.0)) - 1.0) < 0.05); // 10 s: the white level
+    // DC gain 1: a noise-free axis pointing north reads the Earth rate through the filter.
+    SensorSpec quiet;
+    quiet.lowpass_hz = 5.0;
+    noise::GyroModel q(quiet, 0.0, 29.5, 1);
+    double last = 0.0;
+    for (int i = 0; i < 200; ++i)
+        last = q.rateAt(i / 100.0, 0.0, 0.0);
+    QVERIFY(std::fabs(last - units::horizontalEarthRateDegPerS(29.5)) < 1e-12);
+    // Off: bit-identical to the spec without the field.
+    SensorSpec off = spec;
+    off.lowpass_hz = 0.0;
+    SensorSpec plain;
+    plain.noise = spec.noise;
+    noise::GyroModel g1(off, 0.0, 29.5, 3), g2(plain, 0.0, 29.5, 3);
+    for (int i = 0; i < 1000; ++i)
+        QCOMPARE(g1.rateAt(i / 100.0, 0.0, 0.0), g2.rateAt(i / 100.0, 0.0, 0.0));
+    spec.lowpass_hz = -1.0;
+    QVERIFY(!validateSensorSpec(spec).empty());
 }
 
 QTEST_GUILESS_MAIN(TestNoise)
