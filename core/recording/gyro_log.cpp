@@ -30,11 +30,17 @@ using namespace detail;
 
 // session.json scalars (and those one object deep, as "object.key" and, when free, plain "key") into
 // metadata. A session.json that is missing or unreadable adds nothing: the samples are still worth reading.
-void addSessionMetadata(const QString& dir, std::map<std::string, std::string>& meta) {
+// A session's session.json, when there is one, must be readable: an empty or junk one (a disk that filled, a
+// hand edit) is an error naming it, not silently absent metadata (the latitude, the sensor). false, *error.
+bool addSessionMetadata(const QString& dir, std::map<std::string, std::string>& meta, std::string* error) {
     SessionInfo info;
-    QString ignored;
-    if (!readSessionInfo(dir, &info, &ignored))
-        return;
+    QString why;
+    if (!QFileInfo::exists(QDir(dir).filePath(QLatin1String(kSessionJson))))
+        return true; // a folder with only samples.csv (copied by hand): no metadata
+    if (!readSessionInfo(dir, &info, &why)) {
+        *error = why.toStdString();
+        return false;
+    }
     auto scalar = [](const QJsonValue& v) -> std::optional<std::string> {
         if (v.isDouble())
             return QString::number(v.toDouble(), 'g', 17).toStdString();
@@ -56,6 +62,7 @@ void addSessionMetadata(const QString& dir, std::map<std::string, std::string>& 
                 }
         }
     }
+    return true;
 }
 
 // A ratesOnly read whose chunks could not decide the time base: the full read decides (and names the row it
@@ -132,7 +139,8 @@ std::variant<GyroLog, LogError> readGyroLog(const std::string& pathIn, const Rea
         log.path = QDir(qpath).filePath(QLatin1String(kSamplesCsv)).toStdString();
         if (!QFileInfo::exists(QString::fromStdString(log.path)))
             return makeError(pathIn, 0, "is a folder without samples.csv (not a session folder)");
-        addSessionMetadata(qpath, log.metadata);
+        if (std::string why; !addSessionMetadata(qpath, log.metadata, &why))
+            return makeError(pathIn, 0, why);
     }
     const std::string& path = log.path;
 

@@ -57,13 +57,24 @@ bool isSessionDir(const QString& path) {
 
 bool readSessionInfo(const QString& dir, SessionInfo* out, QString* error) {
     const QString path = QDir(dir).filePath(QLatin1String(kSessionJson));
+    // A regular file of sane size (a FIFO would block the open, /dev/zero never end).
+    const QFileInfo fi(path);
+    if (fi.exists() && !fi.isDir() &&
+        !(fi.isFile() && fi.size() >= 0 && QFileInfo(fi.canonicalFilePath()).isFile())) {
+        *error = QStringLiteral("%1: not a regular file").arg(path);
+        return false;
+    }
+    if (fi.size() > 64 * 1024 * 1024) {
+        *error = QStringLiteral("%1: not a session file (larger than 64 MB)").arg(path);
+        return false;
+    }
     QFile f(path);
     if (!f.open(QIODevice::ReadOnly)) {
         *error = QStringLiteral("%1: %2").arg(path, f.errorString());
         return false;
     }
     QJsonParseError pe;
-    const QJsonDocument doc = QJsonDocument::fromJson(f.readAll(), &pe);
+    const QJsonDocument doc = QJsonDocument::fromJson(f.read(64 * 1024 * 1024), &pe);
     if (pe.error != QJsonParseError::NoError || !doc.isObject()) {
         *error = QStringLiteral("%1: not a session file (%2)")
                      .arg(path, pe.error != QJsonParseError::NoError ? pe.errorString()

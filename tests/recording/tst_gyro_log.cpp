@@ -48,6 +48,26 @@ class TestGyroLog : public QObject {
     }
 
 private slots:
+    // A session folder whose session.json is empty or junk is an error naming it (it held the latitude and
+    // the sensor); without a session.json the samples are still read.
+    void unreadableSessionJsonIsAnError() {
+        const QString d = dir_.filePath("sess");
+        QVERIFY(QDir().mkpath(d));
+        write("sess/samples.csv", "t_s,rate_dps,table_deg,temp_c,phase,position\n0,1,0,,dwell,0\n0.01,2,0,,"
+                                  "dwell,0\n0.02,3,0,,dwell,0\n");
+        QCOMPARE(ok(readGyroLog(d.toStdString())).samples.size(), std::size_t(3));
+        for (const QByteArray& junk : {QByteArray(), QByteArray("junk"), QByteArray("[1, 2]")}) {
+            write("sess/session.json", junk);
+            const auto r = readGyroLog(d.toStdString());
+            QVERIFY(std::holds_alternative<LogError>(r));
+            QVERIFY2(std::get<LogError>(r).message.find("session.json: not a session file") !=
+                         std::string::npos,
+                     std::get<LogError>(r).message.c_str());
+        }
+        write("sess/session.json", R"({"state": "done", "latitude_deg": 12.5})");
+        QCOMPARE(metadataNumber(ok(readGyroLog(d.toStdString())), "latitude_deg"), 12.5);
+    }
+
     // A UTF-8 byte-order mark changes nothing: with a header (t_s still recognised), with metadata first, and
     // as the first bytes of a header-less column of numbers (the first value is a sample, not a header).
     void byteOrderMarkChangesNothing() {
