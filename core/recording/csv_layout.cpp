@@ -7,6 +7,7 @@
 #include <cctype>
 #include <charconv>
 #include <optional>
+#include <unordered_set>
 
 namespace northseek::recording::detail {
 
@@ -66,12 +67,13 @@ std::optional<LogError> mapColumns(const std::string& headerText, const std::str
     std::size_t pos = 0;
     bool haveRateColumn = false;
     const std::string_view header(headerText);
+    std::unordered_set<std::string> seen; // a linear scan per name was quadratic: 300 k columns took > 20 s
     while (true) {
         const std::size_t comma = header.find(',', pos);
         const std::string_view name =
             trim(header.substr(pos, comma == std::string_view::npos ? header.size() - pos : comma - pos));
         const std::string sname(name);
-        if (std::find(layout.names.begin(), layout.names.end(), sname) != layout.names.end())
+        if (!seen.insert(sname).second)
             return makeError(path, headerLine, "column '" + sname + "' appears twice");
         Col c = Col::Ignored;
         if (sname == rateColumn) {

@@ -48,6 +48,26 @@ class TestGyroLog : public QObject {
     }
 
 private slots:
+    // The duplicate-column check over a 300 k-column header (it was quadratic: over 20 s): the repeat at the
+    // very end is found and named, and the same header without it is read.
+    void wideHeaderDuplicateIsFound() {
+        QByteArray header;
+        for (int i = 0; i < 300000; ++i)
+            header += "c" + QByteArray::number(i) + ",";
+        expectError(readGyroLog(write("dup.csv", header + "c299999\n1\n")),
+                    dir_.filePath("dup.csv").toStdString(), 1, "column 'c299999' appears twice");
+        ReadOptions o;
+        o.rateHz = 1;
+        o.rateColumn = "rate";
+        const GyroLog log = ok(readGyroLog(
+            write("wide.csv", header + "rate\n" + QByteArray(300000 * 2, ',').replace(",,", "0,") + "1\n" +
+                                  QByteArray(300000 * 2, ',').replace(",,", "0,") + "2\n" +
+                                  QByteArray(300000 * 2, ',').replace(",,", "0,") + "3\n"),
+            o));
+        QCOMPARE(log.samples.size(), std::size_t(3));
+        QCOMPARE(log.samples[2].rate_dps, 3.0);
+    }
+
     // A session folder whose session.json is empty or junk is an error naming it (it held the latitude and
     // the sensor); without a session.json the samples are still read.
     void unreadableSessionJsonIsAnError() {
