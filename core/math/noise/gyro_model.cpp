@@ -19,7 +19,7 @@ GyroModel::GyroModel(const SensorSpec& spec, double heading_deg, double latitude
       rrw_dps_per_sqrt_s_(units::degPerHPerSqrtHToDegPerSPerSqrtS(spec.noise.rrw_deg_per_h_per_sqrt_h)),
       ramp_dps2_(units::degPerH2ToDegPerS2(spec.noise.rate_ramp_deg_per_h2)),
       quant_deg_(spec.noise.quantization_deg), white_rng_(subSeed(seed, 1)), flicker_rng_(subSeed(seed, 2)),
-      rrw_rng_(subSeed(seed, 3)), quant_rng_(subSeed(seed, 4)) {
+      rrw_rng_(subSeed(seed, 3)), quant_rng_(subSeed(seed, 4)), popcorn_rng_(subSeed(seed, 5)) {
     const double floor =
         biasInstabilityFloorFactor * units::degPerHToDegPerS(spec.noise.bias_instability_deg_per_h);
     if (floor > 0.0)
@@ -66,9 +66,20 @@ double GyroModel::rateAt(double t, double table_deg, double table_rate_dps) {
     if (rrw_dps_per_sqrt_s_ > 0.0)
         rrw_state_ += rrw_dps_per_sqrt_s_ * std::sqrt(dt) * rrw_rng_.gaussian();
     const double flicker = flicker_.step(dt, flicker_rng_);
+    // Random telegraph signal: a Poisson process of switches at rate lambda, so over dt the state flips an
+    // odd number of times with probability (1 - exp(-2 lambda dt)) / 2 (the stationary chain, exact for any
+    // dt). Started at a random sign.
+    double popcorn = 0.0;
+    if (spec_.popcorn_step_dps != 0.0 && spec_.popcorn_rate_hz > 0.0) {
+        if (first)
+            popcorn_sign_ = popcorn_rng_.uniform() < 0.5 ? -1.0 : 1.0;
+        else if (popcorn_rng_.uniform() < 0.5 * (1.0 - std::exp(-2.0 * spec_.popcorn_rate_hz * dt)))
+            popcorn_sign_ = -popcorn_sign_;
+        popcorn = 0.5 * spec_.popcorn_step_dps * popcorn_sign_;
+    }
     g.bias_dps = spec_.bias_dps +
                  spec_.bias_temp_coeff_dps_per_c * (g.temperature_c - spec_.temperature.start_c) + flicker +
-                 rrw_state_ + ramp_dps2_ * t;
+                 rrw_state_ + ramp_dps2_ * t + popcorn;
     g.white_dps =
         white_sigma_sqrt_s_ > 0.0 ? white_sigma_sqrt_s_ / std::sqrt(dt) * white_rng_.gaussian() : 0.0;
     if (quant_deg_ > 0.0) {

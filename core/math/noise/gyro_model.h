@@ -48,7 +48,8 @@ private:
     double rrw_dps_per_sqrt_s_; // K
     double ramp_dps2_;          // R
     double quant_deg_;          // Q
-    Random white_rng_, flicker_rng_, rrw_rng_, quant_rng_;
+    Random white_rng_, flicker_rng_, rrw_rng_, quant_rng_, popcorn_rng_;
+    double popcorn_sign_ = 1.0; // state of the random telegraph signal (spec.popcorn_*)
     FlickerBank flicker_;
     double rrw_state_ = 0.0;
     double last_quant_err_deg_ = 0.0;

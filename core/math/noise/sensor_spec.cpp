@@ -57,6 +57,8 @@ std::string validateSensorSpec(const SensorSpec& s) {
         return "range_dps must be >= 0";
     if (!finite(s.lowpass_hz) || s.lowpass_hz < 0.0)
         return "lowpass_hz must be >= 0";
+    if (!finite(s.popcorn_step_dps) || !finite(s.popcorn_rate_hz) || s.popcorn_rate_hz < 0.0)
+        return "popcorn_step_dps must be finite and popcorn_rate_hz >= 0";
     for (double v : {s.bias_dps, s.scale_factor_ppm, s.misalignment_deg, s.tilt_deg, s.tilt_azimuth_deg,
                      s.bias_temp_coeff_dps_per_c, s.temperature.start_c, s.temperature.final_c,
                      s.temperature.slow_amplitude_c})

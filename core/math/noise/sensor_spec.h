@@ -42,6 +42,11 @@ struct SensorSpec {
     // (Hz) on the analogue rate before the output word; 0: none. Real parts (issue #15) bend the shortest
     // taus of the Allan curve this way.
     double lowpass_hz = 0.0;
+    // Popcorn (burst) noise: the bias jumps between -step/2 and +step/2 (deg/s) as a random telegraph signal
+    // with this mean switching rate (Hz); 0 (either): none. Its autocorrelation is (step/2)^2 exp(-2 rate
+    // |tau|): a Gauss-Markov hump in the Allan curve at tau ~ 1 / (2 rate), which no IEEE 952 term has.
+    double popcorn_step_dps = 0.0;
+    double popcorn_rate_hz = 0.0;
 };
 
 // `scc1300` (the paper's SCC1300-D02), `adis16495` (ADIS16495-1), `fog` (tactical FOG class). Presets carry

@@ -79,6 +79,7 @@ private slots:
     void lsbAndRange();
     void allanFitRecoversPreset();
     void onChipLowPass();
+    void popcornBiasSteps();
 
     void turntableTrapezoid();
     void turntableSlicingIndependent();
@@ -539,6 +540,37 @@ void TestNoise::onChipLowPass() {
     for (int i = 0; i < 1000; ++i)
         QCOMPARE(g1.rateAt(i / 100.0, 0.0, 0.0), g2.rateAt(i / 100.0, 0.0, 0.0));
     spec.lowpass_hz = -1.0;
+    QVERIFY(!validateSensorSpec(spec).empty());
+}
+
+// Popcorn noise (issue #15 Build 6): a random telegraph signal of +-h/2 switching at rate lambda has
+// variance (h/2)^2 and autocorrelation exp(-2 lambda |tau|) (a Poisson count of switches: E[(-1)^N] =
+// exp(-2 lambda tau)); only two levels ever occur.
+void TestNoise::popcornBiasSteps() {
+    SensorSpec spec;
+    spec.rate_hz = 10.0;
+    spec.popcorn_step_dps = 0.02;
+    spec.popcorn_rate_hz = 0.05; // correlation time 1 / (2 lambda) = 10 s
+    QVERIFY(validateSensorSpec(spec).empty());
+    noise::GyroModel g(spec, 0.0, 29.5, 21); // table 90: axis east, no Earth rate
+    const long n = 2000000;                  // 2e5 s: ~20000 switches
+    std::vector<double> y(static_cast<std::size_t>(n));
+    for (long i = 0; i < n; ++i)
+        y[static_cast<std::size_t>(i)] = g.rateAt(i / spec.rate_hz, 90.0, 0.0);
+    for (double v : y)
+        QVERIFY(std::fabs(std::fabs(v) - 0.01) < 1e-12);
+    double m = 0.0, v0 = 0.0, v100 = 0.0;
+    for (double v : y)
+        m += v;
+    m /= n;
+    for (long i = 0; i + 100 < n; ++i) {
+        v0 += (y[i] - m) * (y[i] - m);
+        v100 += (y[i] - m) * (y[i + 100] - m);
+    }
+    const double rho = v100 / v0; // lag 10 s: exp(-1)
+    QVERIFY2(std::fabs(v0 / (n - 100) / 1e-4 - 1.0) < 0.05, qPrintable(QString::number(v0 / (n - 100))));
+    QVERIFY2(std::fabs(rho - std::exp(-1.0)) < 0.03, qPrintable(QString::number(rho)));
+    spec.popcorn_rate_hz = -1.0;
     QVERIFY(!validateSensorSpec(spec).empty());
 }
 
