@@ -291,10 +291,12 @@ private slots:
     void analyzeSessionAndReportAgree_data() {
         QTest::addColumn<QString>("plan");
         QTest::addColumn<QString>("sensor");
+        // A quiet part, so that every method has a significant Earth-rate amplitude in seconds of simulation
+        // (the paper's scc1300 sits near the no-signal threshold on a four-position run).
         QTest::newRow("four-position, recorded sensor") << "four-position"
-                                                        << "scc1300";
+                                                        << "adis16495";
         QTest::newRow("continuous") << "continuous"
-                                    << "scc1300";
+                                    << "adis16495";
     }
     void analyzeSessionAndReportAgree() {
         QFETCH(QString, plan);
