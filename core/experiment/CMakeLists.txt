@@ -2,7 +2,8 @@
 # wiring: bench -> sequencer -> recorder + live estimate), replay, and the model bench behind `simulate`.
 # QtCore only.
 add_library(northseek_experiment STATIC
-    plan.h plan.cpp plan_analysis.h plan_analysis.cpp sequencer.h sequencer.cpp model_bench.h model_bench.cpp
+    plan.h plan.cpp plan_analysis.h plan_analysis.cpp sequencer.h sequencer.cpp sequencer_faults.cpp
+    sequencer_timing.h model_bench.h model_bench.cpp
     experiment.h experiment_impl.h experiment.cpp bench_wiring.cpp session_manifest.h session_manifest.cpp
     replay.h replay.cpp)
 target_include_directories(northseek_experiment PUBLIC ${CMAKE_SOURCE_DIR})
