@@ -16,3 +16,7 @@ add_dependencies(tst_run northseek-cli)
 northseek_add_qtest(tst_run_soak SOURCES tst_run_soak.cpp LIBS Qt6::Core LABELS soak TIMEOUT 3600)
 target_compile_definitions(tst_run_soak PRIVATE NORTHSEEK_CLI_EXE="$<TARGET_FILE:northseek-cli>")
 add_dependencies(tst_run_soak northseek-cli)
+# Random mixes of every simulated fault (issue #14): a correct heading or a clean one-line error, in time.
+northseek_add_qtest(tst_run_fault_soak SOURCES tst_run_fault_soak.cpp LIBS Qt6::Core LABELS soak TIMEOUT 3600)
+target_compile_definitions(tst_run_fault_soak PRIVATE NORTHSEEK_CLI_EXE="$<TARGET_FILE:northseek-cli>")
+add_dependencies(tst_run_fault_soak northseek-cli)
