@@ -39,3 +39,30 @@ add_test(NAME fuzz_gyro_log
                  ${CMAKE_CURRENT_BINARY_DIR}/corpus_gyro_log ${CMAKE_CURRENT_SOURCE_DIR}/corpus/gyro_log)
 math(EXPR _timeout "${NORTHSEEK_FUZZ_SECONDS} * 2 + 60")
 set_tests_properties(fuzz_gyro_log PROPERTIES LABELS fuzz TIMEOUT ${_timeout})
+
+# Issue #14: the file readers and the fit. Each compiles the source under test into the target (for coverage)
+# and links the room's library for the rest; -timeout turns a hang (one input over 10 s) into a failure.
+function(northseek_add_file_fuzzer name max_len)
+    cmake_parse_arguments(F "" "" "SOURCES;LIBS" ${ARGN})
+    add_executable(fuzz_${name} fuzz_${name}.cpp ${F_SOURCES})
+    target_include_directories(fuzz_${name} PRIVATE ${CMAKE_SOURCE_DIR})
+    target_link_libraries(fuzz_${name} PRIVATE ${F_LIBS} Qt6::Core)
+    target_compile_options(fuzz_${name} PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
+    target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+    set_target_properties(fuzz_${name} PROPERTIES AUTOMOC OFF AUTOUIC OFF)
+    northseek_target_warnings(fuzz_${name})
+    file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/corpus_${name})
+    add_test(NAME fuzz_${name}
+             COMMAND fuzz_${name} -max_total_time=${NORTHSEEK_FUZZ_SECONDS} -seed=1 -max_len=${max_len} -timeout=10
+                     ${CMAKE_CURRENT_BINARY_DIR}/corpus_${name} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
+    math(EXPR _timeout "${NORTHSEEK_FUZZ_SECONDS} * 2 + 60")
+    set_tests_properties(fuzz_${name} PROPERTIES LABELS fuzz TIMEOUT ${_timeout})
+endfunction()
+northseek_add_file_fuzzer(plan 4096 SOURCES ${CMAKE_SOURCE_DIR}/core/experiment/plan.cpp)
+northseek_add_file_fuzzer(sensor 4096 SOURCES ${CMAKE_SOURCE_DIR}/core/io/emulators/sensor_file.cpp
+                          LIBS northseek_analysis northseek_noise)
+northseek_add_file_fuzzer(session 16384 SOURCES ${CMAKE_SOURCE_DIR}/core/recording/session_reader.cpp
+                          LIBS northseek_recording)
+northseek_add_file_fuzzer(fit 2048 SOURCES ${CMAKE_SOURCE_DIR}/core/analysis/analysis.cpp LIBS northseek_analysis)
+northseek_add_file_fuzzer(csv_header 1024 SOURCES ${CMAKE_SOURCE_DIR}/core/recording/gyro_log.cpp
+                          LIBS northseek_recording)
