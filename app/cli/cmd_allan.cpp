@@ -13,8 +13,10 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 namespace northseek::cli {
 
@@ -29,6 +31,20 @@ QJsonValue readout(const allan::SlopeReadout& r) {
     o.insert(QStringLiteral("value"), recording::jsonNumber(r.value));
     o.insert(QStringLiteral("tau_s"), recording::jsonNumber(r.tau_s));
     return o;
+}
+
+// The largest |rate| whose Allan sums cannot overflow, from the engine's arithmetic (core/math/allan): the
+// rates are summed (|sum| <= n Y), the mean removed (|y - mean| <= 2Y) and cumulated into the phase
+// x_k = sum_{i<k} (y_i - mean) (in rate * samples: tau0 enters only the final normalisation, and TDEV's
+// final * tau0 acts on a square root, far from overflow). A cluster sum of m <= n samples is <= 2mY, so an
+// Allan (second) difference of x is <= 4mY and a Hadamard (third) one <= 8mY; MDEV/TDEV square a sum of m
+// second differences, <= 4m^2 Y, the largest term: 16 m^4 Y^2 <= 16 n^4 Y^2. A sum of at most n such terms
+// (3n for TOTDEV's reflected extension of 16 m^2 Y^2 terms, smaller for n >= 2) is <= 16 n^5 Y^2; with a
+// factor 16 to spare, Y < sqrt(DBL_MAX / (256 n^5)). For n = 1e6 that is 8.4e137 deg/s, 1e130 times any
+// gyro's range, so a real recording never meets it; values near 1e308 always do.
+double overflowBound(std::size_t n) {
+    const double nn = static_cast<double>(std::max<std::size_t>(n, 2));
+    return std::sqrt(std::numeric_limits<double>::max() / 256.0 / (nn * nn) / (nn * nn) / nn);
 }
 
 QString fmt(double v) {
@@ -125,7 +141,26 @@ int runAllan(const QStringList& args) {
     if (auto* err = std::get_if<recording::LogError>(&result))
         return fail(command, QString::fromStdString(err->message), BadInput);
     recording::GyroLog& log = std::get<recording::GyroLog>(result);
+    // A session's damaged rows were left out: said on stderr (at most 5 lines), the exit code unchanged.
+    for (const std::string& line : recording::skippedRowLines(log))
+        fail(command, QString::fromStdString(line), Ok);
     const LargeVector<double> rates = std::move(log.rates_dps); // ratesOnly: no Sample array at all
+
+    // Checked once here, before any sum: an overflowing value gives a curve of nulls (inf - inf), not an
+    // error, deep inside the engine.
+    double maxAbs = 0.0;
+    for (std::size_t i = 0; i < rates.size(); ++i)
+        maxAbs = std::max(maxAbs, std::fabs(rates[i]));
+    const double bound = overflowBound(rates.size());
+    if (!(maxAbs < bound) || !std::isfinite(maxAbs * log.tau0_s * static_cast<double>(rates.size())))
+        return fail(command,
+                    QStringLiteral("%1: rate values up to %2 deg/s overflow the Allan sums (%3 samples "
+                                   "allow |rate| < %4); the file is not in deg/s?")
+                        .arg(QString::fromStdString(log.path))
+                        .arg(maxAbs, 0, 'e', 1)
+                        .arg(rates.size())
+                        .arg(bound, 0, 'e', 1),
+                    BadInput);
 
     const long maxM = allan::maxClusterSize(*kind, rates.size());
     const auto grid = allan::parseTauGrid(gridSpec, maxM, &gridError);
@@ -142,6 +177,16 @@ int runAllan(const QStringList& args) {
                         .arg(QString::fromLatin1(allan::deviationName(*kind).data()))
                         .arg(QString::fromStdString(gridSpec)),
                     BadInput);
+    // The bound above keeps every sum finite; a non-finite deviation left is a bug to report, never a null.
+    for (std::size_t i = 0; i < curve.dev.size(); ++i)
+        if (!std::isfinite(curve.dev[i]))
+            return fail(command,
+                        QStringLiteral("%1: the %2 at tau %3 s is not finite (values up to %4 deg/s)")
+                            .arg(QString::fromStdString(log.path))
+                            .arg(QString::fromLatin1(allan::deviationName(*kind).data()))
+                            .arg(curve.tau[i], 0, 'g', 6)
+                            .arg(maxAbs, 0, 'e', 1),
+                        BadInput);
     // The IEEE 952 model is defined on the Allan variance: other deviations are fitted on the OADEV curve.
     const bool allanType = *kind == allan::Deviation::OADEV || *kind == allan::Deviation::ADEV ||
                            *kind == allan::Deviation::TOTDEV;

@@ -159,6 +159,9 @@ int runAnalyze(const QStringList& args) {
         return fail(command, QString::fromStdString(err->message), BadInput);
     const analysis::RecordedRun& run = std::get<analysis::RecordedRun>(opened);
     const recording::GyroLog& log = run.log;
+    // A session's damaged rows were left out: said on stderr (at most 5 lines), the exit code unchanged.
+    for (const std::string& line : recording::skippedRowLines(log))
+        fail(command, QString::fromStdString(line), Ok);
     const QString file = QString::fromStdString(log.path);
 
     analysis::AnalysisOptions options = analysis::recordedAnalysisOptions(run, *m);

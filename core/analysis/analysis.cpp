@@ -23,6 +23,51 @@ constexpr std::array<std::pair<Method, std::string_view>, 7> kMethodNames{
      {Method::Continuous, "continuous"},
      {Method::All, "all"}}};
 
+// No gyro a turntable carries reads beyond a few thousand deg/s (a tactical MEMS part saturates at 2000,
+// the fastest rate tables spin at 1e4): a rate beyond kMaxRateDps is a file in other units or garbage, and
+// its squares (~1e12 per sample) are still far from overflowing the fit's normal equations, whereas values
+// near 1e308 overflow every sum and reach the SVD as inf. Angles likewise (a week at 360 deg/s is 2.2e8
+// deg) and temperatures (the fit's temperature term squares them).
+constexpr double kMaxRateDps = 1e6;
+constexpr double kMaxTableDeg = 1e9;
+constexpr double kMaxTempC = 1e4;
+
+// The first sample whose rate, angle or temperature is out of any physical range (empty: none). Runs
+// before any estimator, so no decomposition ever sees an overflowing value.
+std::string outOfRange(const std::vector<Sample>& samples) {
+    char buf[240];
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+        const Sample& s = samples[i];
+        const char* what = nullptr;
+        double v = 0.0, bound = 0.0;
+        const char* unit = "";
+        if (!(std::fabs(s.rate_dps) <= kMaxRateDps)) {
+            what = "rate";
+            v = s.rate_dps;
+            bound = kMaxRateDps;
+            unit = "deg/s";
+        } else if (std::isfinite(s.table_deg) && std::fabs(s.table_deg) > kMaxTableDeg) {
+            what = "table angle";
+            v = s.table_deg;
+            bound = kMaxTableDeg;
+            unit = "deg";
+        } else if (std::isfinite(s.temp_c) && std::fabs(s.temp_c) > kMaxTempC) {
+            what = "temperature";
+            v = s.temp_c;
+            bound = kMaxTempC;
+            unit = "degC";
+        }
+        if (what) {
+            std::snprintf(buf, sizeof buf,
+                          "sample %zu (t_s %.6g) has a %s of %.3g %s, beyond any gyro's (|%s| <= %.0e %s): "
+                          "the file is not in %s?",
+                          i, s.t_s, what, v, unit, what, bound, unit, unit);
+            return buf;
+        }
+    }
+    return {};
+}
+
 constexpr const char* kNoDwells = "no dwell data (no samples with phase dwell or a constant table angle)";
 
 // The sample interval the Kalman filter's R = N^2 / tau0 needs: the median positive step of t_s (robust to
@@ -232,6 +277,10 @@ AnalysisResult analyze(const std::vector<Sample>& samples, const AnalysisOptions
     }
     if (std::string where; !allFinite(samples, &where)) {
         r.error = where;
+        return r;
+    }
+    if (std::string bad = outOfRange(samples); !bad.empty()) {
+        r.error = std::move(bad);
         return r;
     }
     Context c{samples, options, {}, false, std::nullopt, std::nullopt, {}};

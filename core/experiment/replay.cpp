@@ -114,6 +114,13 @@ bool Replay::open(const QString& path, double latitudeDeg, QString* error) {
             note.message = QStringLiteral("event log row skipped: %1").arg(s);
             d->events.prepend(note);
         }
+        // Likewise the damaged sample rows the reader left out (recording::GyroLog::skippedRows).
+        for (auto it = run.log.skippedRows.rbegin(); it != run.log.skippedRows.rend(); ++it) {
+            Event note;
+            note.kind = EventKind::Error;
+            note.message = QStringLiteral("sample row skipped: %1").arg(QString::fromStdString(*it));
+            d->events.prepend(note);
+        }
         PlanResult p = parsePlan(run.session.value(QLatin1String("plan")).toObject());
         if (!p)
             return failWith(QStringLiteral("%1: session.json plan: %2").arg(path, p.error));

@@ -140,7 +140,8 @@ bool ChunkedReader::countLines() {
 
 std::optional<RowFailure> ChunkedReader::parse(const RowParser& parser, const RowSink& sink,
                                                std::vector<ChunkIntervals>* intervals,
-                                               const std::function<void(double)>* progress) {
+                                               const std::function<void(double)>* progress,
+                                               std::vector<SkippedRow>* skipped) {
     if (intervals)
         intervals->assign(chunks_.size(), ChunkIntervals(sampledStride(totalLines_)));
     // Progress comes from the calling thread only (a GUI caller updates its widgets from it), over the first
@@ -152,8 +153,17 @@ std::optional<RowFailure> ChunkedReader::parse(const RowParser& parser, const Ro
         const bool reports = std::this_thread::get_id() == caller && callerReports;
         if (reports)
             callerReports = false;
-        parseChunk(i, parser, sink, intervals ? &(*intervals)[i] : nullptr, reports ? progress : nullptr);
+        parseChunk(i, parser, sink, intervals ? &(*intervals)[i] : nullptr, reports ? progress : nullptr,
+                   skipped != nullptr);
     });
+    skippedCount_ = 0;
+    for (Chunk& ch : chunks_) {
+        skippedCount_ += ch.skippedCount;
+        if (skipped)
+            for (const SkippedRow& r : ch.skipped) // kept: lineOfRow needs them
+                if (skipped->size() < kMaxSkippedRows)
+                    skipped->push_back(r);
+    }
     for (const Chunk& ch : chunks_) {
         if (ch.errorLine > 0)
             return RowFailure{ch.errorLine, ch.error};
@@ -164,7 +174,8 @@ std::optional<RowFailure> ChunkedReader::parse(const RowParser& parser, const Ro
 }
 
 void ChunkedReader::parseChunk(std::size_t i, const RowParser& parser, const RowSink& sink,
-                               ChunkIntervals* intervals, const std::function<void(double)>* progress) {
+                               ChunkIntervals* intervals, const std::function<void(double)>* progress,
+                               bool skipBad) {
     Chunk& ch = chunks_[i];
     long line = ch.firstLine;
     std::size_t row = 0;
@@ -177,6 +188,14 @@ void ChunkedReader::parseChunk(std::size_t i, const RowParser& parser, const Row
             if (isDataLine(text)) {
                 Sample s;
                 std::string problem = parser.parse(text, s);
+                if (!problem.empty() && skipBad) {
+                    // Damage in a recorder's file: left out (a hole, closed by compact) and named.
+                    if (ch.skipped.size() < kMaxSkippedRows)
+                        ch.skipped.push_back({line, std::move(problem)});
+                    ++ch.skippedCount;
+                    ++line;
+                    return true;
+                }
                 if (!problem.empty()) {
                     ch.errorLine = line;
                     ch.error = std::move(problem);
@@ -220,9 +239,13 @@ long ChunkedReader::lineOfRow(std::size_t r) {
                 return ch.firstLine + static_cast<long>(k);
             long ln = ch.firstLine, found = lastLine();
             std::size_t seen = 0;
+            auto skippedLine = [&](long l) {
+                return std::any_of(ch.skipped.begin(), ch.skipped.end(),
+                                   [l](const SkippedRow& s) { return s.line == l; });
+            };
             RangeReader(file_, ch.begin, ch.end, buffers_[0])
                 .lines([&](std::string_view text, std::uint64_t) {
-                    if (isDataLine(text) && seen++ == k) {
+                    if (isDataLine(text) && !skippedLine(ln) && seen++ == k) {
                         found = ln;
                         return false;
                     }

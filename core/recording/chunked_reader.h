@@ -42,6 +42,11 @@ private:
     double* rate_ = nullptr;
 };
 
+struct SkippedRow {
+    long line = 0;
+    std::string problem;
+};
+
 struct RowFailure {
     long line = 0; // 0: a read failed
     std::string problem;
@@ -63,9 +68,14 @@ public:
     // Second pass: row k of the data lines goes to `sink` at k (lines that are no rows leave holes, closed by
     // compact). `intervals`, when given, gets each chunk's ChunkIntervals, in file order. The failure is the
     // first one in file order.
+    // `skipped`, when given (a session's samples.csv), takes the rows that fail instead of failing: the
+    // first kMaxSkippedRows of them in file order; skippedCount() counts all (the caller fails beyond
+    // kMaxSkippedRows). A good row costs nothing more.
     std::optional<RowFailure> parse(const RowParser& parser, const RowSink& sink,
                                     std::vector<ChunkIntervals>* intervals,
-                                    const std::function<void(double)>* progress);
+                                    const std::function<void(double)>* progress,
+                                    std::vector<SkippedRow>* skipped = nullptr);
+    std::size_t skippedCount() const { return skippedCount_; }
     // Closes the holes; the number of rows.
     std::size_t compact(const RowSink& sink) const;
     // The file line of row r, for messages about rows found wrong after parsing.
@@ -81,15 +91,18 @@ private:
         long errorLine = 0;               // 0: none
         std::string error;
         bool readFailed = false;
+        std::vector<SkippedRow> skipped; // the first kMaxSkippedRows of this chunk's
+        std::size_t skippedCount = 0;
     };
     bool placeBoundaries();
     void parseChunk(std::size_t i, const RowParser& parser, const RowSink& sink, ChunkIntervals* intervals,
-                    const std::function<void(double)>* progress);
+                    const std::function<void(double)>* progress, bool skipBad);
 
     QFile& file_;
     std::uint64_t begin_, end_;
     long firstLine_;
     std::size_t totalLines_ = 0;
+    std::size_t skippedCount_ = 0;
     std::vector<Chunk> chunks_;
     // One per chunk, kept for both passes: the parse reuses the pages the count faulted in.
     std::vector<LargeVector<char>> buffers_;

@@ -84,7 +84,7 @@ std::variant<GyroLog, LogError> ratesByFullRead(const std::string& pathIn, const
 // The rows of [layout.dataStart, end) into `log`, then its time base.
 std::variant<GyroLog, LogError> readRows(const std::string& pathIn, QFile& file, std::uint64_t end,
                                          const Layout& layout, LargeVector<char> buffer,
-                                         const ReadOptions& options, GyroLog log) {
+                                         const ReadOptions& options, GyroLog log, bool session) {
     const std::string& path = log.path;
     ChunkedReader reader(file, layout.dataStart, end, layout.firstDataLine, std::move(buffer));
     if (!reader.countLines())
@@ -95,9 +95,18 @@ std::variant<GyroLog, LogError> readRows(const std::string& pathIn, QFile& file,
     const bool timesAside = options.ratesOnly && log.hasTime;
     std::vector<ChunkIntervals> intervals;
     const RowParser parser(layout);
-    if (auto failure = reader.parse(parser, sink, timesAside ? &intervals : nullptr,
-                                    options.progress ? &options.progress : nullptr))
+    std::vector<SkippedRow> skipped;
+    if (auto failure =
+            reader.parse(parser, sink, timesAside ? &intervals : nullptr,
+                         options.progress ? &options.progress : nullptr, session ? &skipped : nullptr))
         return failure->line > 0 ? makeError(path, failure->line, failure->problem) : cannotRead(file, path);
+    if (reader.skippedCount() > kMaxSkippedRows)
+        return makeError(path, skipped.front().line,
+                         skipped.front().problem + " (and " + std::to_string(reader.skippedCount() - 1) +
+                             " more bad rows: too many to skip as damage)");
+    const std::string name = QFileInfo(QString::fromStdString(path)).fileName().toStdString();
+    for (const SkippedRow& r : skipped)
+        log.skippedRows.push_back(name + ":" + std::to_string(r.line) + ": " + r.problem);
     const std::size_t rows = reader.compact(sink);
     sink.shrink(rows, rows != reader.lines());
     if (options.progress)
@@ -174,7 +183,7 @@ std::variant<GyroLog, LogError> readGyroLog(const std::string& pathIn, const Rea
     log.hasTemp = l.has(Col::Temp);
     log.hasPhase = l.has(Col::Phase);
     log.hasPosition = l.has(Col::Position);
-    return readRows(pathIn, file, end, l, std::move(buffer), options, std::move(log));
+    return readRows(pathIn, file, end, l, std::move(buffer), options, std::move(log), session);
 }
 
 double metadataNumber(const GyroLog& log, const std::string& key) {
@@ -187,6 +196,15 @@ double metadataNumber(const GyroLog& log, const std::string& key) {
     if (res.ec != std::errc() || res.ptr != v.data() + v.size())
         return std::numeric_limits<double>::quiet_NaN();
     return d;
+}
+
+std::vector<std::string> skippedRowLines(const GyroLog& log, std::size_t shown) {
+    std::vector<std::string> out;
+    for (std::size_t i = 0; i < log.skippedRows.size() && i < shown; ++i)
+        out.push_back("skipped damaged row " + log.skippedRows[i]);
+    if (log.skippedRows.size() > shown)
+        out.push_back("and " + std::to_string(log.skippedRows.size() - shown) + " more damaged rows skipped");
+    return out;
 }
 
 std::vector<double> rates(const GyroLog& log) {

@@ -22,7 +22,18 @@ struct GyroLog {
     bool hasTime = false, hasTable = false, hasTemp = false, hasPhase = false, hasPosition = false;
     double tau0_s = 0.0;           // sample interval: from t_s, or 1 / rate_hz
     LargeVector<double> rates_dps; // with ReadOptions::ratesOnly: the rate column (samples empty)
+    // A session's samples.csv only (the recorder wrote it: a bad row there is damage, not a format error):
+    // the malformed complete rows left out, one "samples.csv:LINE: problem" each, in file order. A plain
+    // CSV never skips (its first bad row is the FILE:LINE error).
+    std::vector<std::string> skippedRows;
 };
+
+// The most damaged rows a session read skips: beyond that the file is not damaged but wrong, and the read
+// fails on its first bad row as a plain CSV's does.
+constexpr std::size_t kMaxSkippedRows = 100;
+
+// What a command says about the skipped rows: at most `shown` of them, then "and N more damaged rows".
+std::vector<std::string> skippedRowLines(const GyroLog& log, std::size_t shown = 5);
 
 struct ReadOptions {
     double rateHz = 0.0;                 // required when the file has no t_s column

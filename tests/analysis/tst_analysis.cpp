@@ -269,6 +269,27 @@ private slots:
         r = analysis::analyze(samples, o);
         QVERIFY2(r.error.find("sample 500 ") != std::string::npos, r.error.c_str());
         QVERIFY(r.estimates.empty());
+        // Issue #14: finite but beyond any gyro (1e308 would overflow every sum on the way to the SVD): an
+        // error naming the first such sample, before any estimator runs, for every method.
+        samples[500].rate_dps = 0.01;
+        samples[700].rate_dps = 1e308;
+        samples[900].rate_dps = -2e7;
+        o.method = Method::All;
+        r = analysis::analyze(samples, o);
+        QVERIFY2(r.error.find("sample 700 ") != std::string::npos, r.error.c_str());
+        QVERIFY2(r.error.find("not in deg/s?") != std::string::npos, r.error.c_str());
+        QVERIFY(r.estimates.empty());
+        samples[700].rate_dps = 0.01;
+        r = analysis::analyze(samples, o);
+        QVERIFY2(r.error.find("sample 900 ") != std::string::npos, r.error.c_str());
+        samples[900].rate_dps = 999999.0; // within the bound: analysed (whatever the heading)
+        r = analysis::analyze(samples, o);
+        QVERIFY2(r.error.empty(), r.error.c_str());
+        samples[900].temp_c = 1e300;
+        r = analysis::analyze(samples, o);
+        QVERIFY2(r.error.find("sample 900 ") != std::string::npos &&
+                     r.error.find("temperature") != std::string::npos,
+                 r.error.c_str());
     }
 
     void planDefaultIsTheFitForPositionsPlans() {

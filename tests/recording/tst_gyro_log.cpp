@@ -422,6 +422,67 @@ private slots:
         QCOMPARE(log.metadata.at("software_version"), std::string("0.1.0"));
         QCOMPARE(log.samples.size(), std::size_t(3));
     }
+    // Issue #14: in a session's samples.csv (the recorder's file) a malformed complete row is damage: it is
+    // left out and named, in every chunk of a large file, on the full and the ratesOnly path; the same file
+    // given as a plain CSV keeps its FILE:LINE error; too much damage is an error.
+    void sessionSkipsAndNamesDamagedRows() {
+        QDir d(dir_.path());
+        QVERIFY(d.mkpath("session-damaged"));
+        const int rows = 200000; // ~4 MB: several chunks; row i is on line i + 2
+        QByteArray csv = "t_s,rate_dps,table_deg\n";
+        for (int i = 0; i < rows; ++i) {
+            const QByteArray t = QByteArray::number(i * 0.01, 'f', 2);
+            if (i == 50000)
+                csv += t + ",zz,0\n";
+            else if (i == 190000)
+                csv += t + ",0\n"; // a row missing a field
+            else
+                csv += t + ',' + QByteArray::number(i % 1000) + ",0\n";
+        }
+        const auto plain = write("session-damaged/samples.csv", csv);
+        expectError(readGyroLog(plain), plain, 50002, "'zz' is not a number");
+        const std::string folder = dir_.filePath("session-damaged").toStdString();
+        const std::vector<std::string> named = {"samples.csv:50002: rate_dps 'zz' is not a number",
+                                                "samples.csv:190002: 2 fields, but the header has 3"};
+        ReadOptions o;
+        o.allowNonUniform = true; // as analyze, report and replay read: a skipped row is a hole in t_s
+        const GyroLog log = ok(readGyroLog(folder, o));
+        QCOMPARE(log.skippedRows, named);
+        QCOMPARE(log.samples.size(), std::size_t(rows - 2));
+        auto original = [](std::size_t k) { // the row index in the file of sample k
+            return k < 50000 ? k : k < 189999 ? k + 1 : k + 2;
+        };
+        for (std::size_t k : {std::size_t(0), std::size_t(49999), std::size_t(50000), std::size_t(189998),
+                              std::size_t(189999), std::size_t(rows - 3)}) {
+            QCOMPARE(log.samples[k].rate_dps, static_cast<double>(original(k) % 1000));
+            QCOMPARE(log.samples[k].t_s, QByteArray::number(original(k) * 0.01, 'f', 2).toDouble());
+            QCOMPARE(log.samples[k].seq, static_cast<std::uint64_t>(k));
+        }
+        ReadOptions ro = o;
+        ro.ratesOnly = true;
+        const GyroLog r = ok(readGyroLog(folder, ro));
+        QCOMPARE(r.skippedRows, named);
+        QCOMPARE(r.rates_dps.size(), std::size_t(rows - 2));
+        QCOMPARE(r.rates_dps[50000], 1.0);
+        // The strict time check still holds, and names the right line past a skipped row: the interval
+        // across the hole (line 50001 to 50003) is twice the others.
+        expectError(readGyroLog(folder), plain, 50003, "not uniform");
+        ReadOptions strictRates;
+        strictRates.ratesOnly = true;
+        expectError(readGyroLog(folder, strictRates), plain, 50003, "not uniform");
+        const std::vector<std::string> said = skippedRowLines(log, 1);
+        QCOMPARE(said.size(), std::size_t(2));
+        QCOMPARE(said[0], "skipped damaged row " + named[0]);
+        QCOMPARE(said[1], std::string("and 1 more damaged rows skipped"));
+
+        // More than kMaxSkippedRows bad rows: not damage but a wrong file, the first one named.
+        QVERIFY(d.mkpath("session-wrong"));
+        QByteArray wrong = "t_s,rate_dps\n";
+        for (std::size_t i = 0; i < 3 * kMaxSkippedRows; ++i)
+            wrong += QByteArray::number(static_cast<double>(i) * 0.01, 'f', 2) + (i % 2 ? ",x\n" : ",1\n");
+        const auto w = write("session-wrong/samples.csv", wrong);
+        expectError(readGyroLog(dir_.filePath("session-wrong").toStdString(), o), w, 3, "too many to skip");
+    }
     void sessionDropsTornLastRow() {
         // After kill -9 the recorder's last row may be cut short ("0.03,4" of "0.03,4.25,0"): a session keeps
         // only complete rows (no error, no cut sample), while a plain CSV without a final newline keeps its

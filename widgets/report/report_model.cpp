@@ -307,6 +307,9 @@ void readSamples(const QString& dir, ReportModel* m, const Progress& progress) {
         return;
     }
     recording::GyroLog& log = std::get<recording::GyroLog>(result);
+    for (const std::string& s : log.skippedRows)
+        m->notesForReader
+            << QStringLiteral("A damaged sample row was left out: %1").arg(QString::fromStdString(s));
     m->samples = std::move(log.samples);
     m->hasTable = log.hasTable;
     m->tau0_s = log.tau0_s;

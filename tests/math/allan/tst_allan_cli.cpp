@@ -9,6 +9,7 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <cmath>
 #include <random>
 
 class TestAllanCli : public QObject {
@@ -155,6 +156,45 @@ private slots:
         expectBadInput(cli({f}), f, 3, "not a finite number");
         const QString g = write(QStringLiteral("inf.csv"), "t_s,rate_dps\n0,1\n0.01,1\n0.02,-inf\n");
         expectBadInput(cli({g}), g, 4, "not a finite number");
+    }
+    // Issue #14: values whose squares overflow give exit 3 and one line saying why, never a curve of nulls.
+    void overflowingValues() {
+        QByteArray csv = "t_s,rate_dps\n";
+        for (int i = 0; i < 200; ++i)
+            csv += QByteArray::number(i * 0.01, 'f', 2) + (i % 2 ? ",1e308\n" : ",-1.5e308\n");
+        const QString f = write(QStringLiteral("huge.csv"), csv);
+        for (const char* dev : {"oadev", "mdev", "hdev", "totdev"}) {
+            const Run r =
+                cli({f, QStringLiteral("--deviation"), QLatin1String(dev), QStringLiteral("--json")});
+            QCOMPARE(r.code, 3);
+            QVERIFY(r.out.isEmpty());
+            const QString err = QString::fromUtf8(r.err);
+            QCOMPARE(err.count(QLatin1Char('\n')), 1);
+            QVERIFY2(
+                err.startsWith(QStringLiteral("northseek-cli allan: %1: rate values up to 1.5e+308 deg/s "
+                                              "overflow the Allan sums")
+                                   .arg(f)),
+                qPrintable(err));
+            QVERIFY2(err.contains(QLatin1String("not in deg/s?")), qPrintable(err));
+        }
+        // One huge value among ordinary ones is enough (the bound is on the largest |rate|).
+        QByteArray one = "t_s,rate_dps\n";
+        for (int i = 0; i < 200; ++i)
+            one += QByteArray::number(i * 0.01, 'f', 2) + (i == 150 ? ",3e200\n" : ",0.25\n");
+        const QString g = write(QStringLiteral("one_huge.csv"), one);
+        QCOMPARE(cli({g}).code, 3);
+        // Large but not overflowing (200 samples allow |rate| < 6.6e144): every deviation a number.
+        QByteArray big = "t_s,rate_dps\n";
+        for (int i = 0; i < 200; ++i)
+            big += QByteArray::number(i * 0.01, 'f', 2) + ',' + QByteArray::number((i * 7919 % 13) * 1e100) +
+                   '\n';
+        const Run ok = cli({write(QStringLiteral("big.csv"), big), QStringLiteral("--json")});
+        QCOMPARE(ok.code, 0);
+        const QJsonArray devs =
+            QJsonDocument::fromJson(ok.out).object().value(QStringLiteral("dev")).toArray();
+        QVERIFY(!devs.isEmpty());
+        for (const QJsonValue& v : devs)
+            QVERIFY2(v.isDouble() && v.toDouble() > 1e98 && std::isfinite(v.toDouble()), ok.out.constData());
     }
     void tooFewSamples() {
         const QString f = write(QStringLiteral("two.csv"), "t_s,rate_dps\n0,1\n0.01,2\n");
