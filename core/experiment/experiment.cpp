@@ -10,12 +10,14 @@
 
 #include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QTimer>
 
 #include <cerrno>
 #include <cstring>
 #include <sys/stat.h>
+#include <sys/statvfs.h>
 
 namespace northseek::experiment {
 
@@ -34,6 +36,42 @@ QJsonObject simulatedBenchJson(const SimulatedBenchSettings& sim, const SensorSp
                        {"accel", sim.accel},
                        {"rate_hz", sim.rateHz > 0 ? sim.rateHz : sensor.rate_hz},
                        {"faults", faults}};
+}
+
+// samples.csv's rows are ~40 bytes ("812.41,0.0036213,90,25.31,dwell,4" and a newline, with the shortest
+// round-trip numbers a little longer); events.csv and session.json add a few kB, given 64 kB here.
+constexpr double kBytesPerRow = 40.0;
+constexpr double kOtherFilesBytes = 64.0 * 1024.0;
+
+// The run's expected size against the free space of the folder it records into (its nearest existing
+// ancestor, as the folder may not exist yet). Empty when it fits or cannot be checked; otherwise the line
+// to refuse the start with. A disk that fills anyway is still caught by the writer's checked writes.
+QString freeSpaceProblem(const ExperimentConfig& c) {
+    double rateHz = 100.0; // a real gyro without a sensor preset: the usual 100 Hz
+    const QString spec = c.simulated ? c.sim.sensor : c.sensor;
+    if (!spec.isEmpty()) {
+        QString ignored; // a bad sensor is reported below, where it is resolved for the run
+        if (const auto sensor = emulators::resolveSensor(spec, &ignored))
+            rateHz = sensor->rate_hz;
+    }
+    if (c.simulated && c.sim.rateHz > 0.0)
+        rateHz = c.sim.rateHz;
+    const double needed = planGyroTimeS(c.plan) * rateHz * kBytesPerRow + kOtherFilesBytes;
+    QString dir = !c.sessionDir.isEmpty() ? c.sessionDir
+                  : c.outDir.isEmpty()    ? QStringLiteral(".")
+                                          : c.outDir;
+    dir = QDir::cleanPath(QDir(dir).absolutePath());
+    QString probe = dir;
+    while (!QFileInfo::exists(probe) && probe != QDir::rootPath())
+        probe = QFileInfo(probe).absolutePath();
+    struct statvfs fs {};
+    if (::statvfs(QFile::encodeName(probe).constData(), &fs) != 0)
+        return {}; // cannot tell: the writer's own checks decide
+    const double freeBytes = static_cast<double>(fs.f_bavail) * static_cast<double>(fs.f_frsize);
+    if (!(needed > freeBytes))
+        return {};
+    auto mb = [](double bytes) { return QString::number(bytes / 1e6, 'f', bytes < 1e7 ? 1 : 0); };
+    return QStringLiteral("needs about %1 MB in %2, %3 MB free").arg(mb(needed), dir, mb(freeBytes));
 }
 
 } // namespace
@@ -112,6 +150,11 @@ bool Experiment::start(QString* error) {
     const ExperimentConfig& c = config_;
     if (const std::string bad = northfinding::validateLatitude(c.latitude_deg); !bad.empty())
         return failWith(StartFailure::Input, QString::fromStdString(bad));
+    // Before anything starts: a run that cannot fit on the disk is refused, not cut short an hour in.
+    if (const QString full = freeSpaceProblem(c); !full.isEmpty()) {
+        d->storageError = full;
+        return failWith(StartFailure::Storage, full);
+    }
 
     // Devices: the simulated bench on ptys (followed through stable links, which survive a hang-up), or
     // ports.

@@ -19,11 +19,15 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <cerrno>
 #include <clocale>
 #include <cmath>
 #include <csignal>
+#include <cstring>
+#include <sys/mount.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 using namespace northseek;
 
@@ -223,6 +227,52 @@ private slots:
                               tmp.filePath("file"), "--quiet"});
         QCOMPARE(r.exitCode, 5);
         QVERIFY2(r.err.contains("is not a folder") && r.err.count('\n') == 1, r.err.constData());
+    }
+
+    // Issue #14: a run that will not fit (the plan's gyro time x the gyro rate x ~40 bytes a row) is refused
+    // before it starts: exit 5, one line with what it needs and what is free, no session folder. On a 300 kB
+    // tmpfs (root, as CI runs it) a four-position run (1,240 s at 100 Hz: ~5.0 MB) is refused and a 5 s
+    // static one (~84 kB) runs; anywhere, a static run of 600,000 s at 100 kHz (2.4 TB) is refused.
+    void runThatCannotFitIsRefused() {
+        QTemporaryDir tmp;
+        auto expectRefused = [](const Result& r, const QString& dir) {
+            QCOMPARE(r.exitCode, 5);
+            QCOMPARE(r.err.count('\n'), 1);
+            QVERIFY2(r.err.startsWith("northseek-cli run: needs about ") && r.err.contains(" MB in ") &&
+                         r.err.contains(" MB free"),
+                     r.err.constData());
+            QVERIFY2(r.err.contains(QFile::encodeName(dir)), r.err.constData());
+            QVERIFY(!QFileInfo::exists(dir));
+        };
+        const QString plan =
+            writePlan(tmp, "huge.json", QJsonObject{{"scheme", "static"}, {"duration_s", 600000}});
+        const QString hugeDir = tmp.filePath("huge");
+        expectRefused(cli({"run", "--plan", plan, "--sim", "--sim-rate-hz", "100000", "--latitude", "29.5",
+                           "--session-dir", hugeDir, "--quiet"}),
+                      hugeDir);
+        if (::geteuid() != 0) {
+            qInfo("not root: no tmpfs can be mounted; only the 2.4 TB run was checked");
+            return;
+        }
+        const QByteArray mnt = QFile::encodeName(tmp.filePath("small"));
+        QVERIFY(QDir().mkpath(tmp.filePath("small")));
+        QVERIFY2(::mount("tmpfs", mnt.constData(), "tmpfs", 0, "size=300k") == 0, std::strerror(errno));
+        struct Unmount {
+            QByteArray path;
+            ~Unmount() { ::umount2(path.constData(), MNT_DETACH); }
+        } unmount{mnt};
+        const QString four = tmp.filePath("small/four");
+        const Result r = cli({"run", "--plan", "four-position", "--sim", "--accel", "400", "--latitude",
+                              "29.5", "--session-dir", four, "--quiet"});
+        expectRefused(r, four);
+        QVERIFY2(r.err.contains("needs about 5.0 MB"), r.err.constData());
+        const QString fits =
+            writePlan(tmp, "short.json", QJsonObject{{"scheme", "static"}, {"duration_s", 5}});
+        const QString shortDir = tmp.filePath("small/short");
+        const Result ok = cli({"run", "--plan", fits, "--sim", "--accel", "50", "--latitude", "29.5",
+                               "--session-dir", shortDir, "--quiet"});
+        QVERIFY2(ok.exitCode == 0, ok.err.constData());
+        QVERIFY(QFileInfo(QDir(shortDir).filePath("samples.csv")).size() > 10000);
     }
 
     void lossyLinkFinishesWithTheHeading_data() {
