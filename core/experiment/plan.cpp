@@ -19,6 +19,16 @@ namespace northseek::experiment {
 
 namespace {
 
+// A key or value from the file, made safe to quote in a one-line message: a line break or other control
+// character in it (JSON strings may hold them) becomes U+FFFD.
+QString oneLine(QString s) {
+    for (QChar& c : s)
+        if (c.category() == QChar::Other_Control || c == QChar::LineSeparator ||
+            c == QChar::ParagraphSeparator)
+            c = QChar::ReplacementCharacter;
+    return s;
+}
+
 const QStringList& knownKeys() {
     static const QStringList keys{QStringLiteral("name"),
                                   QStringLiteral("description"),
@@ -97,8 +107,8 @@ PlanResult parsePlan(const QJsonObject& o) {
     };
     for (auto it = o.constBegin(); it != o.constEnd(); ++it)
         if (!knownKeys().contains(it.key()))
-            return failWith(
-                QStringLiteral("unknown key \"%1\" (known: %2)").arg(it.key(), knownKeys().join(", ")));
+            return failWith(QStringLiteral("unknown key \"%1\" (known: %2)")
+                                .arg(oneLine(it.key()), knownKeys().join(", ")));
 
     Plan p;
     const QJsonValue name = o.value(QLatin1String("name"));

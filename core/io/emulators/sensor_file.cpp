@@ -17,6 +17,16 @@ namespace northseek::emulators {
 
 namespace {
 
+// A key or value from the file, made safe to quote in a one-line message: a line break or other control
+// character in it (JSON strings may hold them) becomes U+FFFD.
+QString oneLine(QString s) {
+    for (QChar& c : s)
+        if (c.category() == QChar::Other_Control || c == QChar::LineSeparator ||
+            c == QChar::ParagraphSeparator)
+            c = QChar::ReplacementCharacter;
+    return s;
+}
+
 // Reads obj[key] into *target when present; false (and *error) when present but not a finite number.
 bool readNumber(const QJsonObject& obj, const char* key, double* target, QString* error) {
     const QJsonValue v = obj.value(QLatin1String(key));
@@ -105,7 +115,7 @@ bool onlyKeys(const QJsonObject& obj, const QSet<QString>& allowed, const QStrin
     for (auto it = obj.begin(); it != obj.end(); ++it)
         if (!allowed.contains(it.key())) {
             if (error)
-                *error = QStringLiteral("sensor JSON: unknown key '%1'%2").arg(it.key(), where);
+                *error = QStringLiteral("sensor JSON: unknown key '%1'%2").arg(oneLine(it.key()), where);
             return false;
         }
     return true;
@@ -157,7 +167,7 @@ std::optional<SensorSpec> sensorSpecFromJson(const QByteArray& json, QString* er
         if (!base) {
             if (error)
                 *error = QStringLiteral("sensor JSON: unknown preset '%1'")
-                             .arg(o.value(QLatin1String("preset")).toString());
+                             .arg(oneLine(o.value(QLatin1String("preset")).toString()));
             return std::nullopt;
         }
         s = *base;
