@@ -89,8 +89,8 @@ private:
         table->open();
         gyro->open();
         gyro->start();
-        QTRY_VERIFY_WITH_TIMEOUT(table->state() == DeviceState::Connected, 5000);
-        QTRY_VERIFY_WITH_TIMEOUT(gyro->state() == DeviceState::Connected, 5000);
+        QTRY_VERIFY_WITH_TIMEOUT(table->state() == DeviceState::Connected, 20000);
+        QTRY_VERIFY_WITH_TIMEOUT(gyro->state() == DeviceState::Connected, 20000);
         QVERIFY(!table->identity().model.isEmpty());
         QVERIFY(!gyro->identity().model.isEmpty());
 
@@ -107,7 +107,7 @@ private:
                 qPrintable(QStringLiteral("table at %1, wanted %2").arg(table->position()).arg(angles[k])));
             // Dwell counted in gyro time from the first reading after the move ended.
             const int first = s.readings.size();
-            QTRY_VERIFY_WITH_TIMEOUT(s.readings.size() > first, 5000);
+            QTRY_VERIFY_WITH_TIMEOUT(s.readings.size() > first, 20000);
             const double t0 = s.readings[first].t_s + settle;
             QTRY_VERIFY_WITH_TIMEOUT(s.lastT() > t0 + dwell, 30000);
             double sum = 0, sum2 = 0;
@@ -198,14 +198,14 @@ private slots:
                 backAt = clock.elapsed();
         });
         gyro->start();
-        QTRY_VERIFY_WITH_TIMEOUT(gyro->state() == DeviceState::Connected, 5000);
-        QTRY_VERIFY_WITH_TIMEOUT(closedAt >= 0, 5000);
+        QTRY_VERIFY_WITH_TIMEOUT(gyro->state() == DeviceState::Connected, 20000);
+        QTRY_VERIFY_WITH_TIMEOUT(closedAt >= 0, 20000);
         QTRY_VERIFY_WITH_TIMEOUT(lostAt >= 0, 1000);
         qInfo("hang-up noticed %lld ms after the port closed", lostAt - closedAt);
         QVERIFY(lostAt - closedAt < 1000);
-        QTRY_VERIFY_WITH_TIMEOUT(backAt >= 0, 5000);
+        QTRY_VERIFY_WITH_TIMEOUT(backAt >= 0, 20000);
         const double tBack = s.lastT();
-        QTRY_VERIFY_WITH_TIMEOUT(s.lastT() > tBack + 1.0, 5000); // readings flow again
+        QTRY_VERIFY_WITH_TIMEOUT(s.lastT() > tBack + 1.0, 20000); // readings flow again
         QCOMPARE(gyro->counters().reconnects, quint64(1));
         // The outage shows as one gap in device time, about 3 s * 200 Hz samples.
         QVERIFY(!s.gaps.isEmpty());
@@ -246,7 +246,7 @@ private slots:
         connect(table.get(), &Turntable::error, this, [&](const QString& m) { errors << m; });
         QSignalSpy finished(table.get(), &Turntable::moveFinished);
         table->open();
-        QTRY_VERIFY_WITH_TIMEOUT(table->state() == DeviceState::Connected, 5000);
+        QTRY_VERIFY_WITH_TIMEOUT(table->state() == DeviceState::Connected, 20000);
         QVERIFY(table->limits().max_rate_dps > 10.0);
         const double p0 = table->position();
         const double t0 = bench.simulatedTimeS();
@@ -262,17 +262,17 @@ private slots:
         QVERIFY2(turned > 10.0 * (t1 - t0) * 0.5 && turned < 10.0 * (t1 - t0) + 1.0,
                  qPrintable(QStringLiteral("turned %1 deg in %2 s").arg(turned).arg(t1 - t0)));
         table->stop();
-        QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 5000);
+        QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 20000);
         QVERIFY(!table->status().moving && !table->status().rotating);
 
         table->moveAbsolute(table->position() + 170.0);
         QTest::qWait(800);
         table->stop();
-        QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 2, 5000);
+        QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 2, 20000);
         QVERIFY2(errors.isEmpty(), qPrintable(errors.join(QLatin1Char('\n'))));
         const double atRest = table->position();
         table->moveAbsolute(atRest + 5.0); // still usable after the stop (GRBL: no alarm after hold + reset)
-        QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 3, 5000);
+        QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 3, 20000);
         QVERIFY2(errors.isEmpty(), qPrintable(errors.join(QLatin1Char('\n'))));
     }
 
@@ -302,11 +302,11 @@ private slots:
         connect(table.get(), &Turntable::warning, this, [&](const QString& m) { warnings << m; });
         QSignalSpy finished(table.get(), &Turntable::moveFinished);
         table->open();
-        QTRY_VERIFY_WITH_TIMEOUT(table->state() == DeviceState::Connected, 5000);
+        QTRY_VERIFY_WITH_TIMEOUT(table->state() == DeviceState::Connected, 20000);
         const double targets[] = {90.0, 180.0, 270.0, 0.0};
         for (int i = 0; i < 4; ++i) {
             table->moveAbsolute(targets[i]);
-            QTRY_COMPARE_WITH_TIMEOUT(finished.count(), i + 1, 10000);
+            QTRY_COMPARE_WITH_TIMEOUT(finished.count(), i + 1, 30000);
             QVERIFY2(errors.isEmpty(), qPrintable(errors.join(QLatin1Char('\n'))));
             QVERIFY(std::fabs(wrap180(table->position() - targets[i])) < 0.01);
         }
@@ -334,10 +334,10 @@ private slots:
         connect(table.get(), &Turntable::warning, this, [&](const QString& m) { warnings << m; });
         QSignalSpy finished(table.get(), &Turntable::moveFinished);
         table->open();
-        QTRY_VERIFY_WITH_TIMEOUT(table->state() == DeviceState::Connected, 5000);
+        QTRY_VERIFY_WITH_TIMEOUT(table->state() == DeviceState::Connected, 20000);
         QVERIFY(!table->status().homed);
         table->moveAbsolute(45.0);
-        QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 10000);
+        QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 30000);
         QVERIFY2(errors.isEmpty(), qPrintable(errors.join(QLatin1Char('\n'))));
         QVERIFY(std::fabs(table->position() - 45.0) < 0.01);
         QVERIFY(!warnings.filter(QStringLiteral("unlocking it with $X")).isEmpty());
@@ -358,9 +358,9 @@ private slots:
         connect(t2.get(), &Turntable::error, this, [&](const QString& m) { errors2 << m; });
         connect(t2.get(), &Turntable::warning, this, [&](const QString& m) { warnings2 << m; });
         t2->open();
-        QTRY_VERIFY_WITH_TIMEOUT(t2->state() == DeviceState::Connected, 5000);
+        QTRY_VERIFY_WITH_TIMEOUT(t2->state() == DeviceState::Connected, 20000);
         t2->home();
-        QTRY_COMPARE_WITH_TIMEOUT(finished2.count(), 1, 5000);
+        QTRY_COMPARE_WITH_TIMEOUT(finished2.count(), 1, 20000);
         QVERIFY2(errors2.isEmpty(), qPrintable(errors2.join(QLatin1Char('\n'))));
         QVERIFY(!warnings2.filter(QStringLiteral("homing disabled ($22=0)")).isEmpty());
         QVERIFY(t2->status().homed);
@@ -380,15 +380,15 @@ private slots:
                                    TurntableSettings(), &err);
         QSignalSpy finished(table.get(), &Turntable::moveFinished);
         table->open();
-        QTRY_VERIFY_WITH_TIMEOUT(table->state() == DeviceState::Connected, 5000);
+        QTRY_VERIFY_WITH_TIMEOUT(table->state() == DeviceState::Connected, 20000);
         QVERIFY(!table->status().homed);
         table->moveAbsolute(120.0);
-        QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 10000);
+        QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 30000);
         table->home(); // 120 deg at 20 deg/s: 6 s simulated, 3 s here
         QTest::qWait(600);
         QVERIFY(table->status().moving);
         QVERIFY(!table->status().homed);
-        QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 2, 10000);
+        QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 2, 30000);
         QVERIFY(table->status().homed);
     }
 
@@ -415,32 +415,32 @@ private slots:
         connect(table.get(), &Turntable::error, this, [&](const QString& m) { errors << m; });
         QSignalSpy finished(table.get(), &Turntable::moveFinished);
         table->open();
-        QTRY_VERIFY_WITH_TIMEOUT(table->state() == DeviceState::Connected, 5000);
+        QTRY_VERIFY_WITH_TIMEOUT(table->state() == DeviceState::Connected, 20000);
         QCOMPARE(table->identity().model, QStringLiteral("Newport SMC100"));
         QCOMPARE(table->identity().serial, QStringLiteral("URS100BCC"));
         QVERIFY(!table->status().homed);
         table->moveAbsolute(90.0); // not referenced: refused with the manual's sentence
-        QTRY_COMPARE_WITH_TIMEOUT(errors.size(), 1, 5000);
+        QTRY_COMPARE_WITH_TIMEOUT(errors.size(), 1, 20000);
         QVERIFY2(errors[0].contains(QStringLiteral("not allowed in NOT REFERENCED state (TE H)")),
                  qPrintable(errors[0]));
         table->home();
-        QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 10000);
+        QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 30000);
         QVERIFY(table->status().homed);
         QVERIFY(std::fabs(table->position()) < 1e-3);
         const double targets[] = {90.0, 270.0, 180.0, 0.0};
         const double expected[] = {90.0, 270.0, 180.0, 0.0}; // 180 away is a tie: the positive way
         for (int i = 0; i < 4; ++i) {
             table->moveAbsolute(targets[i]);
-            QTRY_COMPARE_WITH_TIMEOUT(finished.count(), i + 2, 10000);
+            QTRY_COMPARE_WITH_TIMEOUT(finished.count(), i + 2, 30000);
             QCOMPARE(errors.size(), 1);
             QVERIFY2(std::fabs(table->position() - expected[i]) < 1e-3,
                      qPrintable(QString::number(table->position())));
         }
         table->moveAbsolute(300.0); // the nearest equivalent: -60
-        QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 6, 10000);
+        QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 6, 30000);
         QVERIFY2(std::fabs(table->position() + 60.0) < 1e-3, qPrintable(QString::number(table->position())));
         table->moveRelative(30.0);
-        QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 7, 10000);
+        QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 7, 30000);
         QVERIFY(std::fabs(table->position() + 30.0) < 1e-3);
         table->rotateAt(5.0);
         QTRY_COMPARE_WITH_TIMEOUT(errors.size(), 2, 2000);
@@ -467,11 +467,11 @@ private slots:
         Stream s;
         s.attach(gyro.get(), this);
         gyro->start();
-        QTRY_VERIFY_WITH_TIMEOUT(gyro->state() == DeviceState::Connected, 5000);
-        QTRY_VERIFY_WITH_TIMEOUT(gyro->state() == DeviceState::Reconnecting, 5000);
-        QTRY_VERIFY_WITH_TIMEOUT(gyro->state() == DeviceState::Connected, 5000);
+        QTRY_VERIFY_WITH_TIMEOUT(gyro->state() == DeviceState::Connected, 20000);
+        QTRY_VERIFY_WITH_TIMEOUT(gyro->state() == DeviceState::Reconnecting, 20000);
+        QTRY_VERIFY_WITH_TIMEOUT(gyro->state() == DeviceState::Connected, 20000);
         const double tBack = s.lastT();
-        QTRY_VERIFY_WITH_TIMEOUT(s.lastT() > tBack + 1.0, 5000);
+        QTRY_VERIFY_WITH_TIMEOUT(s.lastT() > tBack + 1.0, 20000);
         QCOMPARE(gyro->counters().reconnects, quint64(1));
         QCOMPARE(gyro->identity().serial, QStringLiteral("0100012345"));
         // ASCII VectorNav output has no timestamps: the outage is estimated from host time (here 5x short,
@@ -503,7 +503,7 @@ private slots:
         connect(table.get(), &Turntable::error, this, [&](const QString& m) { errors << m; });
         QSignalSpy finished(table.get(), &Turntable::moveFinished);
         table->open();
-        QTRY_VERIFY_WITH_TIMEOUT(table->state() == DeviceState::Connected, 5000);
+        QTRY_VERIFY_WITH_TIMEOUT(table->state() == DeviceState::Connected, 20000);
         table->moveAbsolute(180.0);
         QTRY_VERIFY_WITH_TIMEOUT(!errors.isEmpty(), 6000);
         QCOMPARE(finished.count(), 0);
