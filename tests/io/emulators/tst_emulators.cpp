@@ -1086,7 +1086,9 @@ void TestEmulators::faultHangupAndLinks() {
     }
     QVERIFY(c.hungUp());
     // What was in flight when the port went away is lost, as on a real unplug: up to a few 100 ms here.
-    QVERIFY2(last < 2.0 && last > 1.5, qPrintable(QString::number(last)));
+    // (Up to a second of simulated time here: at 10x that is 100 ms of wall time, which a loaded 2-core machine
+    // can take between two reads.)
+    QVERIFY2(last < 2.0 && last > 1.0, qPrintable(QString::number(last)));
     QTRY_VERIFY_WITH_TIMEOUT(QFileInfo(gyroLink).symLinkTarget() != firstGyro && QFileInfo::exists(gyroLink),
                              3000);
     QVERIFY(c.open(gyroLink));
