@@ -4,9 +4,9 @@
 // whose heading or sigma is not finite (or whose sigma is negative).
 //
 // Layout: byte 0 options (bit 3: equally spaced positions, 4: temperatures, 5: temperature term, 6-7: shape),
-// byte 1 latitude, then five noise terms, then the shape of a synthetic run (positions, dwell length,
-// heading, noise), then edits (sample index, field, value) that overwrite any field with any value. The
-// synthetic run lets the fuzzer reach valid estimates; the edits break them in every way.
+// byte 1 latitude, then five noise terms, then the shape of a synthetic run (positions, dwell length, angle
+// step unless bit 3, heading, noise, bias), then edits (sample index, field, value) that overwrite any field
+// with any value. The synthetic run lets the fuzzer reach valid estimates; the edits break them in every way.
 #include "core/analysis/analysis.h"
 
 #include <cfloat>
@@ -92,12 +92,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     static const double latitudes[] = {45.0, 29.5, 0.0, 89.9, 90.0, -45.0, -89.99};
     const std::uint8_t lb = in.u8();
     const double latitude = lb < 7 * 32 ? latitudes[lb % 7] : in.value();
+    // Each noise term: a datasheet-sized value (1e-3 .. 3e1 in its unit) for a first byte below 160, so that
+    // the GLS path is reached often, else any value.
+    auto term = [&in] {
+        const std::uint8_t b = in.u8();
+        return b < 160 ? (1 + b % 32) * 1e-3 * std::pow(10.0, b / 32) : in.value();
+    };
     NoiseModel noise;
-    noise.quantization_deg = in.value();
-    noise.arw_deg_per_sqrt_h = in.value();
-    noise.bias_instability_deg_per_h = in.value();
-    noise.rrw_deg_per_h_per_sqrt_h = in.value();
-    noise.rate_ramp_deg_per_h2 = in.value();
+    noise.quantization_deg = term();
+    noise.arw_deg_per_sqrt_h = term();
+    noise.bias_instability_deg_per_h = term();
+    noise.rrw_deg_per_h_per_sqrt_h = term();
+    noise.rate_ramp_deg_per_h2 = term();
 
     // The synthetic run: P positions of D dwell samples (plus 3 move and 3 settle samples before each) at
     // 10 Hz, the Earth rate's horizontal part at `latitude` plus a bias and deterministic pseudo-noise.
@@ -106,7 +112,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const double step = (flags & 8) ? 360.0 / positions : in.value();
     const double heading = in.u8() * (360.0 / 256.0);
     const double noiseDps = (in.u8() % 8) * 2e-4;
-    const double bias = in.value() * 1e-3;
+    const double bias = static_cast<std::int8_t>(in.u8()) * 1e-4;
     const double a = 15.041 / 3600.0 * std::cos(latitude * M_PI / 180.0);
     std::vector<Sample> samples;
     std::uint32_t lcg = 12345u + flags;
