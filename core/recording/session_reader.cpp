@@ -74,7 +74,9 @@ bool readSessionInfo(const QString& dir, SessionInfo* out, QString* error) {
         return false;
     }
     QJsonParseError pe;
-    const QJsonDocument doc = QJsonDocument::fromJson(f.read(64 * 1024 * 1024), &pe);
+    // A regular file at most 64 MB (checked above): readAll takes its size, where read(64 MB) would allocate
+    // the whole cap on every read.
+    const QJsonDocument doc = QJsonDocument::fromJson(f.readAll(), &pe);
     if (pe.error != QJsonParseError::NoError || !doc.isObject()) {
         *error = QStringLiteral("%1: not a session file (%2)")
                      .arg(path, pe.error != QJsonParseError::NoError ? pe.errorString()
