@@ -283,14 +283,9 @@ void GrblTurntable::moveAbsolute(double target) {
         emit error(QStringLiteral("turntable move target is not a number"));
         return;
     }
-    // GRBL counts degrees without wrapping: go to the equivalent of `target` nearest to where the table is,
-    // so a sequence 0, 90, 180, 270, 0 does not unwind a full turn at the end.
+    // GRBL counts degrees without wrapping.
     const double here = std::isfinite(status_.position_deg) ? status_.position_deg : 0.0;
-    double delta = std::fmod(target - here, 360.0);
-    if (delta > 180.0)
-        delta -= 360.0;
-    if (delta < -180.0)
-        delta += 360.0;
+    const double delta = nearestTurnDeg(target, here);
     const double goal = std::round((here + delta) * 1000.0) / 1000.0;
     startMove(codecs::encodeGrblMoveAbsolute(goal).substr(0, codecs::encodeGrblMoveAbsolute(goal).size() - 1),
               goal, delta, QStringLiteral("the move to %1 deg").arg(deg(target)));

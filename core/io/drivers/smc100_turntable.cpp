@@ -157,13 +157,9 @@ void Smc100Turntable::moveAbsolute(double target) {
         emit error(QStringLiteral("turntable move target is not a number"));
         return;
     }
-    // The controller counts degrees without wrapping: go to the equivalent of `target` nearest to here.
+    // The controller counts degrees without wrapping.
     const double here = std::isfinite(status_.position_deg) ? status_.position_deg : 0.0;
-    double delta = std::fmod(target - here, 360.0);
-    if (delta > 180.0)
-        delta -= 360.0;
-    if (delta < -180.0)
-        delta += 360.0;
+    const double delta = nearestTurnDeg(target, here);
     const double goal = std::round((here + delta) * 1e5) / 1e5;
     beginMotion(MotionKind::Move, goal, moveTimeoutFor(delta));
     motionCommand(MotionKind::Move, "PA" + codecs::formatFixed(goal, 5),

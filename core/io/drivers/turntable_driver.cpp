@@ -284,4 +284,13 @@ void TurntableDriver::publishStatus() {
     emit statusChanged(status_);
 }
 
+double TurntableDriver::nearestTurnDeg(double target, double here) {
+    double delta = std::fmod(target - here, 360.0);
+    if (delta > 180.0)
+        delta -= 360.0;
+    if (delta < -180.0)
+        delta += 360.0;
+    return delta;
+}
+
 } // namespace northseek::io

@@ -84,6 +84,10 @@ protected:
     void connectedAs(const DeviceIdentity& id);
     void publishStatus();
     static QString deg(double v) { return QString::number(v, 'f', 3); }
+    // The turn from `here` to the equivalent of `target` nearest to it, in [-180, 180] (a half turn keeps its
+    // sign): tables that count degrees without wrapping go there instead of unwinding whole turns, so a
+    // sequence 0, 90, 180, 270, 0 ends where it began.
+    static double nearestTurnDeg(double target, double here);
 
     QString path_;
     TurntableSettings settings_;
