@@ -6,6 +6,7 @@
 #include "core/experiment/plan_analysis.h"
 #include "core/math/noise/gyro_model.h"
 #include "core/math/units.h"
+#include "tests/math/northfinding/sim_helpers.h"
 
 #include <QDir>
 #include <QFile>
@@ -175,19 +176,9 @@ private slots:
         for (int k = 0; k < 2; ++k) {
             const double heading = 40.0 + 100.0 * k;
             noise::GyroModel g(*spec, heading, 29.5, 77 + static_cast<std::uint64_t>(k));
-            std::vector<Sample> samples;
-            long i = 0;
-            for (int p = 0; p < 36; ++p)
-                for (int j = 0; j < 10500; ++j, ++i) {
-                    Sample s;
-                    s.t_s = i / 100.0;
-                    s.table_deg = 10.0 * p;
-                    s.rate_dps = g.rateAt(s.t_s, s.table_deg, 0.0);
-                    s.phase = j < 500 ? Phase::Move : Phase::Dwell;
-                    s.position = p;
-                    s.seq = static_cast<std::uint64_t>(i);
-                    samples.push_back(s);
-                }
+            const std::vector<Sample> samples =
+                nstest::stepPlanSamples(nstest::sweepAngles(36, 1), 5.0, 100.0, 100.0,
+                                        [&](double t, double th) { return g.rateAt(t, th, 0.0); });
             analysis::AnalysisOptions o;
             o.method = Method::All;
             o.latitude_deg = 29.5;

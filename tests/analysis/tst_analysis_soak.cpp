@@ -6,6 +6,7 @@
 #include "core/math/angles.h"
 #include "core/math/noise/gyro_model.h"
 #include "core/math/parallel_for.h"
+#include "tests/math/northfinding/sim_helpers.h"
 
 #include <QtTest>
 
@@ -18,24 +19,11 @@ using analysis::Method;
 
 namespace {
 
+// The paper's gyro on 36 positions x 200 s (5 s settled first), 100 Hz.
 std::vector<Sample> paperRun(double headingDeg, std::uint64_t seed) {
-    const auto spec = sensorPreset("scc1300");
-    noise::GyroModel g(*spec, headingDeg, 29.5, seed);
-    std::vector<Sample> out;
-    out.reserve(36 * 20500);
-    long i = 0;
-    for (int p = 0; p < 36; ++p)
-        for (int j = 0; j < 20500; ++j, ++i) {
-            Sample s;
-            s.t_s = i / 100.0;
-            s.table_deg = 10.0 * p;
-            s.rate_dps = g.rateAt(s.t_s, s.table_deg, 0.0);
-            s.phase = j < 500 ? Phase::Move : Phase::Dwell;
-            s.position = p;
-            s.seq = static_cast<std::uint64_t>(i);
-            out.push_back(s);
-        }
-    return out;
+    noise::GyroModel g(*sensorPreset("scc1300"), headingDeg, 29.5, seed);
+    return nstest::stepPlanSamples(nstest::sweepAngles(36, 1), 5.0, 200.0, 100.0,
+                                   [&](double t, double th) { return g.rateAt(t, th, 0.0); });
 }
 
 struct Tally {
