@@ -2,10 +2,12 @@
 // (METHOD.md section 4). Exit 0 ok, 2 usage error, 3 bad input.
 #include "app/cli/cli_support.h"
 #include "app/cli/commands.h"
+#include "core/math/noise/sensor_spec.h"
 #include "core/math/northfinding/estimators.h"
 #include "core/math/northfinding/planner.h"
 #include "core/recording/estimate_json.h"
 
+#include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -20,6 +22,17 @@ namespace {
 
 const QString command = QStringLiteral("plan");
 using namespace northfinding;
+
+// A sensor JSON with an "imu" object describes a three-axis IMU (FILES.md "Sensor JSON"): its x and y gyros
+// both see the Earth rate, so the plan's default is two axes. Presets and Allan results are single axes.
+bool sensorIsImu(const QString& spec) {
+    if (sensorPreset(spec.toStdString()))
+        return false;
+    QFile f(spec);
+    if (!f.open(QIODevice::ReadOnly))
+        return false;
+    return QJsonDocument::fromJson(f.readAll()).object().value(QStringLiteral("imu")).isObject();
+}
 
 QJsonObject parametersJson(const PlanPrediction& p) {
     QJsonObject o;
@@ -132,9 +145,20 @@ int runPlan(const QStringList& args) {
         QStringLiteral("continuous: reverse the direction every N revolutions, 0 for one direction (default: "
                        "the planner's choice)."),
         QStringLiteral("N"));
+    const QCommandLineOption axes(
+        QStringLiteral("axes"),
+        QStringLiteral("Horizontal gyro axes the estimate fuses, each with the --sensor model: 1, or 2 for a "
+                       "three-axis IMU's x and y (default: 2 when the sensor JSON has an \"imu\" object, "
+                       "else 1)."),
+        QStringLiteral("N"));
+    const QCommandLineOption axisSensor(
+        QStringLiteral("axis-sensor"),
+        QStringLiteral("One more gyro axis with its own model (preset or JSON, as --sensor); repeatable. The "
+                       "axes are then --sensor's and these."),
+        QStringLiteral("PRESET|FILE"));
     const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print JSON."));
     parser.addOptions({sensor, latitude, target, time, overhead, positions, sweeps, rotation, maxRate, accel,
-                       reverse, json});
+                       reverse, axes, axisSensor, json});
     if (const int rc = parseOrExit(
             parser, command, QStringLiteral("Predicted heading sigma versus time for each scheme."), args);
         rc >= 0)
@@ -180,6 +204,27 @@ int runPlan(const QStringList& args) {
     QString err;
     if (!readNoiseModel(parser.value(sensor), &req.noise, &err))
         return fail(command, err, BadInput);
+    if (const QStringList others = parser.values(axisSensor); !others.isEmpty()) {
+        req.axis_noise = {req.noise};
+        for (const QString& o : others) {
+            NoiseModel m;
+            if (!readNoiseModel(o, &m, &err))
+                return fail(command, QStringLiteral("--axis-sensor: %1").arg(err), BadInput);
+            req.axis_noise.push_back(m);
+        }
+    }
+    double nAxes = sensorIsImu(parser.value(sensor)) ? 2.0 : 1.0;
+    if (parser.isSet(axes)) {
+        if (!number(axes, &nAxes) || nAxes < 1 || nAxes > 8 || nAxes != std::floor(nAxes))
+            return fail(command, QStringLiteral("--axes must be a whole number from 1 to 8"), UsageError);
+        if (!req.axis_noise.empty() && static_cast<int>(nAxes) != static_cast<int>(req.axis_noise.size()))
+            return fail(command,
+                        QStringLiteral("--axes %1 but --sensor and --axis-sensor give %2 axes")
+                            .arg(nAxes)
+                            .arg(req.axis_noise.size()),
+                        UsageError);
+    }
+    req.axes = static_cast<int>(nAxes);
 
     // The carousel: the planner's rate and reversals unless given; a given rate keeps the planner's rule for
     // the reversals (at most 5 % of the time on ramps).
@@ -233,6 +278,13 @@ int runPlan(const QStringList& args) {
         o.insert(QStringLiteral("time_s"), req.time_s);
         o.insert(QStringLiteral("target_deg"), recording::jsonNumber(req.target_deg));
         o.insert(QStringLiteral("noise"), recording::noiseModelToJson(req.noise));
+        o.insert(QStringLiteral("axes"), axisCount(req));
+        if (!req.axis_noise.empty()) {
+            QJsonArray models;
+            for (const NoiseModel& m : req.axis_noise)
+                models.append(recording::noiseModelToJson(m));
+            o.insert(QStringLiteral("axis_noise"), models);
+        }
         QJsonArray schemes;
         for (const auto& p : r.schemes) {
             QJsonObject s;
@@ -241,6 +293,7 @@ int runPlan(const QStringList& args) {
             if (p.scheme == Scheme::Continuous)
                 s.insert(QStringLiteral("plan"), carouselPlanJson(p.parameters, req.time_s));
             s.insert(QStringLiteral("method"), QString::fromStdString(p.method));
+            s.insert(QStringLiteral("axes"), p.axes);
             s.insert(QStringLiteral("sigma_deg_at_time"), recording::jsonNumber(p.sigma_deg_at_time));
             s.insert(QStringLiteral("time_to_target_s"), recording::jsonNumber(p.time_to_target_s));
             QJsonArray t, sg;
@@ -260,10 +313,12 @@ int runPlan(const QStringList& args) {
         printOut(QString::fromUtf8(QJsonDocument(o).toJson(QJsonDocument::Indented)));
         return Ok;
     }
-    QString text = QStringLiteral("Latitude %1 deg, ARW %2 deg/sqrt(h), bias instability %3 deg/h\n")
+    QString text = QStringLiteral("Latitude %1 deg, ARW %2 deg/sqrt(h), bias instability %3 deg/h, %4 "
+                                  "gyro axes (two-position and continuous use the x axis alone)\n")
                        .arg(req.latitude_deg)
                        .arg(req.noise.arw_deg_per_sqrt_h)
-                       .arg(req.noise.bias_instability_deg_per_h);
+                       .arg(req.noise.bias_instability_deg_per_h)
+                       .arg(axisCount(req));
     text += QStringLiteral("%1 %2 %3  %4\n")
                 .arg(QStringLiteral("scheme"), -14)
                 .arg(QStringLiteral("sigma at %1").arg(duration(req.time_s)), -18)

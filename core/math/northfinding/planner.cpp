@@ -5,6 +5,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -141,8 +142,11 @@ double predictSigmaDeg(const SchemeParameters& p, const NoiseModel& noise, doubl
     return units::radToDeg(rmsHeadingSigma(cb(0, 0), cb(1, 1), a));
 }
 
-double timeToTargetS(const SchemeParameters& p, const NoiseModel& noise, double latitudeDeg,
-                     double targetDeg) {
+namespace {
+
+// Shortest time with sigmaAt(t) <= targetDeg over [60 s, 7 days] (sigma falls with time): a log-spaced scan,
+// then bisection in log time.
+template <class SigmaAt> double firstTimeBelow(const SigmaAt& sigmaAt, double targetDeg) {
     if (!(targetDeg > 0.0))
         return kInf;
     const double lo = 60.0, hi = 7.0 * 86400.0;
@@ -150,19 +154,51 @@ double timeToTargetS(const SchemeParameters& p, const NoiseModel& noise, double 
     double prevT = lo;
     for (int k = 0; k < points; ++k) {
         const double t = lo * std::pow(hi / lo, static_cast<double>(k) / (points - 1));
-        if (predictSigmaDeg(p, noise, latitudeDeg, t) <= targetDeg) {
+        if (sigmaAt(t) <= targetDeg) {
             if (k == 0)
                 return t;
-            double a = prevT, b = t; // sigma(a) > target >= sigma(b): bisect in log time
+            double a = prevT, b = t; // sigma(a) > target >= sigma(b)
             for (int it = 0; it < 40; ++it) {
                 const double m = std::sqrt(a * b);
-                (predictSigmaDeg(p, noise, latitudeDeg, m) <= targetDeg ? b : a) = m;
+                (sigmaAt(m) <= targetDeg ? b : a) = m;
             }
             return b;
         }
         prevT = t;
     }
     return kInf;
+}
+
+} // namespace
+
+double timeToTargetS(const SchemeParameters& p, const NoiseModel& noise, double latitudeDeg,
+                     double targetDeg) {
+    return firstTimeBelow([&](double t) { return predictSigmaDeg(p, noise, latitudeDeg, t); }, targetDeg);
+}
+
+double timeToTargetS(const SchemeParameters& p, const PlanRequest& request) {
+    return firstTimeBelow([&](double t) { return predictSigmaDeg(p, request, t); }, request.target_deg);
+}
+
+int axisCount(const PlanRequest& request) {
+    return request.axis_noise.empty() ? std::max(1, request.axes)
+                                      : static_cast<int>(request.axis_noise.size());
+}
+
+int axesUsed(Scheme scheme, const PlanRequest& request) {
+    return scheme == Scheme::TwoPosition || scheme == Scheme::Continuous ? 1 : axisCount(request);
+}
+
+double predictSigmaDeg(const SchemeParameters& p, const PlanRequest& request, double totalTimeS) {
+    const int used = axesUsed(p.scheme, request);
+    double info = 0.0;
+    for (int k = 0; k < used; ++k) {
+        const NoiseModel& m = request.axis_noise.empty() ? request.noise : request.axis_noise[k];
+        const double s = predictSigmaDeg(p, m, request.latitude_deg, totalTimeS);
+        if (s > 0.0 && std::isfinite(s))
+            info += 1.0 / (s * s);
+    }
+    return info > 0.0 ? 1.0 / std::sqrt(info) : kInf;
 }
 
 PlanPrediction predictScheme(const SchemeParameters& p, const PlanRequest& request) {
@@ -204,16 +240,20 @@ PlanPrediction predictScheme(const SchemeParameters& p, const PlanRequest& reque
         break;
     }
     out.description = buf;
-    out.method = whiteOnly(request.noise) ? "closed form" : "covariance model";
-    out.sigma_deg_at_time = predictSigmaDeg(p, request.noise, request.latitude_deg, request.time_s);
-    out.time_to_target_s = timeToTargetS(p, request.noise, request.latitude_deg, request.target_deg);
+    out.axes = axesUsed(p.scheme, request);
+    bool white = whiteOnly(request.noise);
+    for (const NoiseModel& m : request.axis_noise)
+        white = white && whiteOnly(m);
+    out.method = white ? "closed form" : "covariance model";
+    out.sigma_deg_at_time = predictSigmaDeg(p, request, request.time_s);
+    out.time_to_target_s = timeToTargetS(p, request);
     double hi = std::max(4.0 * request.time_s, 3600.0);
     if (std::isfinite(out.time_to_target_s))
         hi = std::max(hi, 2.0 * out.time_to_target_s);
     const double lo = 60.0;
     for (int k = 0; k < 40; ++k) {
         const double t = lo * std::pow(hi / lo, k / 39.0);
-        const double s = predictSigmaDeg(p, request.noise, request.latitude_deg, t);
+        const double s = predictSigmaDeg(p, request, t);
         if (std::isfinite(s)) {
             out.time_s.push_back(t);
             out.sigma_deg.push_back(s);

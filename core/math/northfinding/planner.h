@@ -46,7 +46,19 @@ struct PlanRequest {
     double latitude_deg = 0.0;
     double target_deg = std::numeric_limits<double>::quiet_NaN(); // NaN: no target
     double time_s = 7200.0;                                       // the time budget sigma is reported at
+    // The horizontal gyro axes the estimate fuses (issue 17, METHOD.md section 3.10): 1, 2 for a three-axis
+    // IMU's x and y, more for several gyros on one table. Every axis has `noise` unless axis_noise holds
+    // one model per axis (its size is then the axis count and `axes` is not read).
+    int axes = 1;
+    std::vector<NoiseModel> axis_noise;
 };
+
+// The axis count of a request (axis_noise.size() when given, else axes, at least 1).
+int axisCount(const PlanRequest& request);
+
+// How many of the request's axes a scheme's estimator fuses: the joint GLS fit of four-, n-position and
+// maytag plans all of them; the two-position estimate and the continuous regression the x axis alone.
+int axesUsed(Scheme scheme, const PlanRequest& request);
 
 // The carousel for a sensor and a time budget (METHOD.md section 4): the rate from the candidates up to
 // maxRateDps (and below 80 % of the sensor's range when known, rangeDps > 0) with the smallest predicted
@@ -62,6 +74,7 @@ struct PlanPrediction {
     SchemeParameters parameters;
     std::string description;    // human sentence: "36 positions x 2 sweeps (forward then back), 5 s per move"
     std::string method;         // "closed form" | "covariance model"
+    int axes = 1;               // axesUsed(scheme, request)
     std::vector<double> time_s; // sigma versus total time (including moves), for plots
     std::vector<double> sigma_deg;
     double sigma_deg_at_time = 0.0;                                    // at PlanRequest::time_s
@@ -73,9 +86,16 @@ struct PlanPrediction {
 double predictSigmaDeg(const SchemeParameters& scheme, const NoiseModel& noise, double latitudeDeg,
                        double totalTimeS);
 
+// The same for the request's axes (axesUsed of them): independent axes each with its own bias add their
+// information on the Earth-rate components, 1 / sigma^2 = sum 1 / sigma_i^2 (exact when each axis'
+// (c, s) covariance is isotropic, as for white noise and the symmetric schemes; request.noise is axis x).
+double predictSigmaDeg(const SchemeParameters& scheme, const PlanRequest& request, double totalTimeS);
+
 // Shortest total time (s) reaching targetDeg, by bisection over [60 s, 7 days]; +inf when unreachable.
 double timeToTargetS(const SchemeParameters& scheme, const NoiseModel& noise, double latitudeDeg,
                      double targetDeg);
+// The same with the request's axes, to request.target_deg.
+double timeToTargetS(const SchemeParameters& scheme, const PlanRequest& request);
 
 PlanPrediction predictScheme(const SchemeParameters& scheme, const PlanRequest& request);
 

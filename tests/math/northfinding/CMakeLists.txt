@@ -19,3 +19,5 @@ northseek_add_qtest(tst_continuous_motion SOURCES tst_continuous_motion.cpp sim_
                     LIBS northseek_northfinding northseek_noise)
 # Issue 17: the joint two-axis fit, the table tilt, levelling and the vertical gyro's latitude.
 northseek_add_qtest(tst_axes SOURCES tst_axes.cpp imu_sim.h sim_helpers.h LIBS northseek_northfinding northseek_noise)
+# Issue 17: the planner's axis count (two axes: sigma / sqrt 2; different noise: inverse-variance sum).
+northseek_add_qtest(tst_planner_axes SOURCES tst_planner_axes.cpp LIBS northseek_northfinding)
