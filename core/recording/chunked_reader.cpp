@@ -3,6 +3,7 @@
 #include "core/math/parallel_for.h"
 #include "core/recording/log_text.h"
 #include "core/recording/range_reader.h"
+#include "core/recording/rate_scan.h"
 
 #include <algorithm>
 #include <cstring>
@@ -39,6 +40,25 @@ void prefault(void* p, std::size_t bytes, unsigned threads) {
     (void)bytes;
     (void)threads;
 #endif
+}
+
+// The '\n' bytes of [b, b + len). The compares are summed in byte lanes, 255 rounds at most before they are
+// added up, so that the loop compiles to full-width vector compares and subtracts (a sum into one size_t
+// vectorizes with widening steps that cost several times as much).
+std::size_t countNewlines(const char* b, std::size_t len) {
+    constexpr std::size_t lanes = 32, run = 255 * lanes;
+    std::size_t total = 0, i = 0;
+    for (; i + run <= len; i += run) {
+        unsigned char lane[lanes] = {};
+        for (std::size_t k = 0; k < run; k += lanes)
+            for (std::size_t j = 0; j < lanes; ++j)
+                lane[j] = static_cast<unsigned char>(lane[j] + (b[i + k + j] == '\n'));
+        for (unsigned char v : lane)
+            total += v;
+    }
+    for (; i < len; ++i)
+        total += b[i] == '\n';
+    return total;
 }
 
 } // namespace
@@ -128,8 +148,7 @@ bool ChunkedReader::placeBoundaries() {
 bool ChunkedReader::countLines() {
     if (!placeBoundaries())
         return false;
-    // Newlines, plus a last line without one. A plain byte count vectorizes; memchr per line pays a call per
-    // row.
+    // Newlines, plus a last line without one (countNewlines: memchr per line would pay a call per row).
     std::vector<char> failed(chunks_.size(), 0);
     parallelFor(chunks_.size(), threads(), [&](std::size_t i) {
         Chunk& ch = chunks_[i];
@@ -139,9 +158,7 @@ bool ChunkedReader::countLines() {
         ch.blockStarts.clear();
         failed[i] =
             !RangeReader(file_, ch.begin, ch.end, buffers_[i]).blocks([&](const char* b, std::size_t len) {
-                std::size_t k = 0;
-                for (std::size_t j = 0; j < len; ++j)
-                    k += b[j] == '\n';
+                const std::size_t k = countNewlines(b, len);
                 // Where line k kBlockRows starts, for parseBlocks: found by a byte loop only in the piece
                 // that holds it (one piece in ~70).
                 std::size_t mark = (ch.blockStarts.size() + 1) * kBlockRows;
@@ -302,7 +319,42 @@ std::optional<RowFailure> ChunkedReader::parseBlocks(const RowParser& parser, co
 void ChunkedReader::parseChunk(std::size_t i, const RowParser& parser, const RowSink& sink,
                                ChunkIntervals* intervals, const std::function<void(double)>* progress,
                                bool skipBad) {
-    parseRange(chunks_[i], buffers_[i], parser, sink, intervals, progress, skipBad);
+    if (sink.keepsTimeOrRateOnly() && RateLineScanner(parser.layout()).usable())
+        scanRange(chunks_[i], buffers_[i], parser, sink, intervals, progress, skipBad);
+    else
+        parseRange(chunks_[i], buffers_[i], parser, sink, intervals, progress, skipBad);
+}
+
+bool ChunkedReader::takeLine(Chunk& ch, std::string_view text, long& line, std::size_t& row,
+                             const RowParser& parser, const RowSink& sink, ChunkIntervals* intervals,
+                             bool skipBad) {
+    if (!text.empty() && text.back() == '\r')
+        text.remove_suffix(1);
+    if (isDataLine(text)) {
+        Sample s;
+        std::string problem = parser.parse(text, s);
+        if (!problem.empty() && skipBad) {
+            // Damage in a recorder's file: left out (a hole, closed by compact) and named.
+            if (ch.skipped.size() < kMaxSkippedRows)
+                ch.skipped.push_back({line, std::move(problem)});
+            ++ch.skippedCount;
+            ++line;
+            return true;
+        }
+        if (!problem.empty()) {
+            ch.errorLine = line;
+            ch.error = std::move(problem);
+            return false;
+        }
+        const std::size_t g = ch.firstRow + row;
+        s.seq = static_cast<std::uint64_t>(g); // until RowSink::shrink renumbers
+        sink.put(g, s);
+        if (intervals)
+            intervals->add(g, s.t_s);
+        ++row;
+    }
+    ++line;
+    return true;
 }
 
 void ChunkedReader::parseRange(Chunk& ch, LargeVector<char>& buffer, const RowParser& parser,
@@ -314,38 +366,58 @@ void ChunkedReader::parseRange(Chunk& ch, LargeVector<char>& buffer, const RowPa
     const double span = static_cast<double>(std::max<std::uint64_t>(1, ch.end - ch.begin));
     const bool ok =
         RangeReader(file_, ch.begin, ch.end, buffer).lines([&](std::string_view text, std::uint64_t at) {
-            if (!text.empty() && text.back() == '\r')
-                text.remove_suffix(1);
-            if (isDataLine(text)) {
-                Sample s;
-                std::string problem = parser.parse(text, s);
-                if (!problem.empty() && skipBad) {
-                    // Damage in a recorder's file: left out (a hole, closed by compact) and named.
-                    if (ch.skipped.size() < kMaxSkippedRows)
-                        ch.skipped.push_back({line, std::move(problem)});
-                    ++ch.skippedCount;
-                    ++line;
-                    return true;
-                }
-                if (!problem.empty()) {
-                    ch.errorLine = line;
-                    ch.error = std::move(problem);
-                    return false;
-                }
-                const std::size_t g = ch.firstRow + row;
-                s.seq = static_cast<std::uint64_t>(g); // until RowSink::shrink renumbers
-                sink.put(g, s);
-                if (intervals)
-                    intervals->add(g, s.t_s);
-                ++row;
-            }
-            ++line;
+            if (!takeLine(ch, text, line, row, parser, sink, intervals, skipBad))
+                return false;
             if (progress && ++sinceProgress == 65536) {
                 sinceProgress = 0;
                 (*progress)(static_cast<double>(at - ch.begin) / span);
             }
             return true;
         });
+    ch.rows = row;
+    ch.readFailed = !ok;
+}
+
+void ChunkedReader::scanRange(Chunk& ch, LargeVector<char>& buffer, const RowParser& parser,
+                              const RowSink& sink, ChunkIntervals* intervals,
+                              const std::function<void(double)>* progress, bool skipBad) {
+    const RateLineScanner scanner(parser.layout());
+    long line = ch.firstLine;
+    std::size_t row = 0;
+    const double span = static_cast<double>(std::max<std::uint64_t>(1, ch.end - ch.begin));
+    std::uint64_t reported = ch.begin;
+    const bool ok = RangeReader(file_, ch.begin, ch.end, buffer)
+                        .wholeLines([&](const char* b, std::size_t n, std::uint64_t at) {
+                            const char* p = b;
+                            const char* const e = b + n;
+                            while (p < e) {
+                                double t = 0.0, rate = 0.0;
+                                if (const char* next = scanner.scan(p, e, t, rate)) {
+                                    const std::size_t g = ch.firstRow + row;
+                                    sink.put(g, t, rate);
+                                    if (intervals)
+                                        intervals->add(g, t);
+                                    ++row;
+                                    ++line;
+                                    p = next;
+                                    continue;
+                                }
+                                const char* nl = static_cast<const char*>(
+                                    std::memchr(p, '\n', static_cast<std::size_t>(e - p)));
+                                const char* end = nl ? nl : e;
+                                if (!takeLine(ch, std::string_view(p, static_cast<std::size_t>(end - p)),
+                                              line, row, parser, sink, intervals, skipBad))
+                                    return false; // the error is in ch
+
+                                p = nl ? nl + 1 : e;
+                            }
+                            // About as often as parseRange's every 65536 lines.
+                            if (progress && at + n - reported >= (std::uint64_t(2) << 20)) {
+                                reported = at + n;
+                                (*progress)(static_cast<double>(reported - ch.begin) / span);
+                            }
+                            return true;
+                        });
     ch.rows = row;
     ch.readFailed = !ok;
 }

@@ -14,6 +14,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace northseek::recording::detail {
@@ -35,6 +36,14 @@ public:
             rate_[i] = s.rate_dps;
         else
             time_[i] = s.t_s;
+    }
+    // No Sample array, only the rate (ratesOnly) or only t_s: what RateLineScanner's rows can fill.
+    bool keepsTimeOrRateOnly() const { return times_ != nullptr || (log_ && ratesOnly_); }
+    void put(std::size_t i, double t_s, double rate_dps) const {
+        if (rate_)
+            rate_[i] = rate_dps;
+        else
+            time_[i] = t_s;
     }
     void move(std::size_t to, std::size_t from, std::size_t count) const;
     // Keeps the first `rows`; their seq is renumbered when lines among them were dropped.
@@ -122,6 +131,14 @@ private:
                     const std::function<void(double)>* progress, bool skipBad);
     void parseRange(Chunk& ch, LargeVector<char>& buffer, const RowParser& parser, const RowSink& sink,
                     ChunkIntervals* intervals, const std::function<void(double)>* progress, bool skipBad);
+    // parseRange for a sink that keeps only t_s or the rate: rows of the usual shape by RateLineScanner
+    // straight from the buffer, the others line by line as parseRange takes them.
+    void scanRange(Chunk& ch, LargeVector<char>& buffer, const RowParser& parser, const RowSink& sink,
+                   ChunkIntervals* intervals, const std::function<void(double)>* progress, bool skipBad);
+    // One line (without its '\n') the general way: a row parsed into the sink at ch.firstRow + row, a line
+    // that is no row passed over, a bad row skipped (skipBad) or made ch's error. False: stop at that error.
+    bool takeLine(Chunk& ch, std::string_view text, long& line, std::size_t& row, const RowParser& parser,
+                  const RowSink& sink, ChunkIntervals* intervals, bool skipBad);
     std::vector<Chunk> blocks() const; // every chunk's blocks, in file order
 
     QFile& file_;

@@ -82,6 +82,43 @@ public:
         }
     }
 
+    // g(const char* data, std::size_t n, std::uint64_t offset) -> bool (false: stop) on consecutive pieces of
+    // the range that hold whole lines only: each piece ends just past a '\n', but the range's last one, which
+    // may lack it. For a caller that walks the bytes itself (a line at a time would pay a memchr call per
+    // row). False on a read error.
+    template <class G> bool wholeLines(G&& g) {
+        std::size_t len = 0;        // bytes held in buf_
+        std::uint64_t base = from_; // file offset of buf_[0]
+        while (true) {
+            const std::uint64_t next = base + len;
+            if (next < to_) {
+                if (len == buf_.size()) // one line longer than the buffer: hold all of it
+                    buf_.resize(buf_.size() * 2);
+                const long long got =
+                    readAt(buf_.data() + len, std::min<std::uint64_t>(buf_.size() - len, to_ - next), next);
+                if (got <= 0)
+                    return false;
+                len += static_cast<std::size_t>(got);
+            }
+            const char* const b = buf_.data();
+            if (base + len >= to_) { // the rest of the range, with or without its final '\n'
+                if (len > 0)
+                    g(b, len, base);
+                return true;
+            }
+            std::size_t whole = len;
+            while (whole > 0 && b[whole - 1] != '\n')
+                --whole;
+            if (whole > 0) {
+                if (!g(b, whole, base))
+                    return true;
+                std::memmove(buf_.data(), b + whole, len - whole);
+                len -= whole;
+                base += whole;
+            }
+        }
+    }
+
 private:
     long long readAt(char* into, std::size_t n, std::uint64_t offset);
 

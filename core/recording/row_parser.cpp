@@ -1,6 +1,7 @@
 // The per-row hot path of the gyro log reader: a decimal fast path for the numbers, std::from_chars (and a
 // precise message) for anything else, no allocation on a good row.
 #include "core/recording/row_parser.h"
+#include "core/recording/fast_decimal.h"
 #include "core/recording/log_text.h"
 
 #include <charconv>
@@ -11,48 +12,6 @@
 namespace northseek::recording::detail {
 
 namespace {
-
-// Decimal fast path (Clinger): [+-]digits[.digits] with at most 15 significant digits is mantissa / 10^k with
-// both exactly representable, so one IEEE division gives the correctly rounded value, the same double that
-// std::from_chars returns. Anything else (exponents, long mantissas, nan, inf) goes to std::from_chars.
-// Returns the end of the number, or nullptr when the fast path does not apply.
-inline const char* fastDecimal(const char* p, const char* e, double& out) {
-    static constexpr double pow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
-                                       1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
-    bool neg = false;
-    if (p < e && (*p == '-' || *p == '+')) {
-        neg = *p == '-';
-        ++p;
-    }
-    std::uint64_t mant = 0;
-    int digits = 0, frac = 0;
-    const char* start = p;
-    while (p < e && static_cast<unsigned char>(*p - '0') < 10) {
-        mant = mant * 10 + static_cast<unsigned>(*p - '0');
-        digits += (mant != 0);
-        ++p;
-    }
-    const bool intDigits = p > start;
-    if (p < e && *p == '.') {
-        ++p;
-        const char* fs = p;
-        while (p < e && static_cast<unsigned char>(*p - '0') < 10) {
-            mant = mant * 10 + static_cast<unsigned>(*p - '0');
-            digits += (mant != 0);
-            ++p;
-        }
-        frac = static_cast<int>(p - fs);
-        if (!intDigits && frac == 0)
-            return nullptr;
-    } else if (!intDigits) {
-        return nullptr;
-    }
-    if (digits > 15 || frac > 22 || (p < e && (*p == 'e' || *p == 'E')))
-        return nullptr;
-    const double v = static_cast<double>(mant) / pow10[frac];
-    out = neg ? -v : v;
-    return p;
-}
 
 // A field the fast path refused, checked whole by std::from_chars so that the message says what is wrong.
 std::string slowNumber(std::string_view v, const std::string& name, double& d) {

@@ -16,6 +16,7 @@ public:
     // `line` without its line end. Empty on success, else the problem (without FILE:LINE). Fields the
     // layout has no column for keep their Sample defaults.
     std::string parse(std::string_view line, Sample& s) const;
+    const Layout& layout() const { return layout_; }
 
 private:
     const Layout& layout_;

@@ -35,7 +35,12 @@ public:
     explicit ChunkIntervals(std::size_t stride = 1) : stride_(stride) {}
 
     void add(std::size_t row, double t_s) {
-        const bool sampled = row >= 1 && (row - 1) % stride_ == 0;
+        // Rows come in ascending order: the next sampled one is kept rather than a division per row.
+        if (row > nextSampled_)
+            nextSampled_ = row <= 1 ? 1 : 1 + (row - 1 + stride_ - 1) / stride_ * stride_;
+        const bool sampled = row == nextSampled_;
+        if (sampled)
+            nextSampled_ += stride_;
         if (count_ == 0) {
             first_ = t_s;
             firstSampled_ = sampled;
@@ -54,6 +59,7 @@ private:
     friend std::optional<double> tau0FromChunks(const std::vector<ChunkIntervals>&, std::size_t, bool,
                                                 const ReadOptions&);
     std::size_t stride_;
+    std::size_t nextSampled_ = 1; // rows 1, 1 + stride, ... are sampled
     std::size_t count_ = 0;
     double first_ = 0.0, last_ = 0.0;
     double minDt_ = std::numeric_limits<double>::infinity();

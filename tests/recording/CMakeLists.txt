@@ -9,3 +9,7 @@ add_dependencies(tst_log_stream northseek-cli)
 northseek_add_qtest(tst_imu_log SOURCES tst_imu_log.cpp LIBS northseek_recording)
 # SampleColumns (issue 20): the compact record reads back bit for bit; 12 bytes a sample for a static run.
 northseek_add_qtest(tst_sample_columns SOURCES tst_sample_columns.cpp LIBS northseek_recording)
+# The ratesOnly fast path (issue 20): exact decimals, and every file read as the full read reads it.
+northseek_add_qtest(tst_rate_scan SOURCES tst_rate_scan.cpp LIBS northseek_recording)
+# samples.csv rows (issue 20): formatShortest is std::to_chars's shortest form; the writer's chunked drain.
+northseek_add_qtest(tst_sample_row SOURCES tst_sample_row.cpp LIBS northseek_recording)

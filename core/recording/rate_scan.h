@@ -1,0 +1,89 @@
+#pragma once
+// Private to the gyro log reader: the hot loop of a read that keeps only t_s and the rate (the Allan
+// command's ratesOnly read of 25 M rows, and the t_s-only second look). A row of the usual shape
+// ("0.001,-0.44,,25,dwell,0") is taken straight from the read buffer in one walk over its bytes: the two
+// numbers by the exact decimal reader, the other fields only stepped over, the line end found on the way
+// (no memchr call, no string_view, no Sample per row). Anything else - a comment or blank line, padding,
+// a CR, a field count that is wrong, a number that is not plain - is left to RowParser, line by line, so
+// the values, the refusals and their messages are exactly the general parser's.
+#include "core/recording/csv_layout.h"
+#include "core/recording/fast_decimal.h"
+
+#include <charconv>
+#include <cmath>
+#include <system_error>
+
+namespace northseek::recording::detail {
+
+class RateLineScanner {
+public:
+    // For a layout whose fields are only the rate, t_s and Ignored ones (gyro_log.cpp's timeAndRate).
+    explicit RateLineScanner(const Layout& layout) : fields_(static_cast<int>(layout.cols.size())) {
+        for (int f = 0; f < fields_; ++f) {
+            const Col c = layout.cols[static_cast<std::size_t>(f)];
+            if (c == Col::Time)
+                timeField_ = f;
+            else if (c == Col::Rate)
+                rateField_ = f;
+            else if (c != Col::Ignored)
+                usable_ = false;
+        }
+        usable_ = usable_ && rateField_ >= 0;
+    }
+    bool usable() const { return usable_; }
+
+    // The line that starts at p (p < e, e the end of the buffer or of the range): when it is a row of the
+    // usual shape, its t_s (untouched without a t_s column) and rate, and the start of the next line (e after
+    // a last line without '\n'). nullptr otherwise: the caller hands the line to RowParser.
+    const char* scan(const char* p, const char* e, double& t, double& rate) const {
+        // A comment line, or one a trim would make a comment or blank line, is RowParser's to judge.
+        if (*p == '#' || *p == ' ' || *p == '\t')
+            return nullptr;
+        for (int f = 0;; ++f) {
+            const bool last = f + 1 == fields_;
+            if (f == timeField_ || f == rateField_) {
+                double d = 0.0;
+                p = number(p, e, d);
+                if (!p)
+                    return nullptr;
+                (f == timeField_ ? t : rate) = d;
+            } else {
+                while (p < e && *p != ',' && *p != '\n') {
+                    if (*p == '\r')
+                        return nullptr;
+                    ++p;
+                }
+            }
+            if (p == e)
+                return last ? e : nullptr;
+            if (*p == '\n')
+                return last ? p + 1 : nullptr;
+            if (*p != ',' || last) // padding or a CR after a number, or more fields than the header's
+                return nullptr;
+            ++p;
+        }
+    }
+
+private:
+    // A plain number at p: the fast path, else std::from_chars (as RowParser's slow path reads the same
+    // bytes); nullptr when neither gives a finite value, or when the text starts with something RowParser
+    // treats specially (a '+' before a long number, an empty field).
+    static const char* number(const char* p, const char* e, double& d) {
+        if (p == e)
+            return nullptr;
+        if (const char* q = fastDecimal(p, e, d))
+            return q;
+        if (*p == '+')
+            return nullptr;
+        const auto res = std::from_chars(p, e, d);
+        if (res.ec != std::errc() || !std::isfinite(d))
+            return nullptr;
+        return res.ptr;
+    }
+
+    int fields_ = 0;
+    int timeField_ = -1, rateField_ = -1;
+    bool usable_ = true;
+};
+
+} // namespace northseek::recording::detail
