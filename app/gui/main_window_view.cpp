@@ -42,7 +42,9 @@ void MainWindow::bindLiveView() {
     connect(live_, &LiveView::samplesAdded, this,
             [this](const QVector<Sample>& batch, const std::vector<double>& filtered) {
                 const auto n = static_cast<std::size_t>(batch.size());
-                rateTime_->appendSamples(batch.constData(), n, filtered.data());
+                const std::vector<double>&fy = live_->lastFilteredY(), &fz = live_->lastFilteredZ();
+                rateTime_->appendSamples(batch.constData(), n, filtered.data(),
+                                         fy.empty() ? nullptr : fy.data(), fz.empty() ? nullptr : fz.data());
                 rateAngle_->appendRawSamples(batch.constData(), n);
             });
     connect(live_, &LiveView::statsChanged, this, [this](const live::StreamStats& s) {

@@ -22,6 +22,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 struct LiveView::Filter {
     filter::PaperRateFilter filter;
+    filter::PaperRateFilter y, z; // a three-axis IMU's other gyros, restarted with x
     Phase lastPhase = Phase::Unknown;
     int lastPosition = -2; // no sample yet: the first sample always (re)starts the filter
 };
@@ -54,6 +55,8 @@ void LiveView::reset(const experiment::Plan& plan, double latitudeDeg, const std
     plannedDurationS_ = experiment::planDataTimeS(plan);
     filter_ = std::make_unique<Filter>();
     filtered_.clear();
+    filteredY_.clear();
+    filteredZ_.clear();
     stats_ = StreamStats{};
     lastSeq_ = 0;
     haveSeq_ = false;
@@ -127,6 +130,13 @@ void LiveView::addSamples(const QVector<Sample>& batch) {
     }
     Filter& f = *filter_;
     filtered_.resize(static_cast<std::size_t>(batch.size()));
+    // The y and z gyros only when the batch carries them: a single-axis stream costs nothing more.
+    const bool hasY =
+        std::any_of(batch.begin(), batch.end(), [](const Sample& x) { return std::isfinite(x.rate_y_dps); });
+    const bool hasZ =
+        std::any_of(batch.begin(), batch.end(), [](const Sample& x) { return std::isfinite(x.rate_z_dps); });
+    filteredY_.assign(hasY ? filtered_.size() : 0, kNaN);
+    filteredZ_.assign(hasZ ? filtered_.size() : 0, kNaN);
     std::vector<double> fresh; // static plan: this batch's rates for the streaming Allan engine
     for (int i = 0; i < batch.size(); ++i) {
         const Sample& x = batch[i];
@@ -138,8 +148,17 @@ void LiveView::addSamples(const QVector<Sample>& batch) {
             filter::PaperRateFilter::Options o;
             o.initial_rate_dps = x.rate_dps;
             f.filter = filter::PaperRateFilter(o);
+            o.initial_rate_dps = std::isfinite(x.rate_y_dps) ? x.rate_y_dps : 0.0;
+            f.y = filter::PaperRateFilter(o);
+            o.initial_rate_dps = std::isfinite(x.rate_z_dps) ? x.rate_z_dps : 0.0;
+            f.z = filter::PaperRateFilter(o);
         }
-        filtered_[static_cast<std::size_t>(i)] = moving ? kNaN : f.filter.update(x.rate_dps);
+        const auto k = static_cast<std::size_t>(i);
+        filtered_[k] = moving ? kNaN : f.filter.update(x.rate_dps);
+        if (hasY && !moving && std::isfinite(x.rate_y_dps))
+            filteredY_[k] = f.y.update(x.rate_y_dps);
+        if (hasZ && !moving && std::isfinite(x.rate_z_dps))
+            filteredZ_[k] = f.z.update(x.rate_z_dps);
         f.lastPhase = x.phase;
         f.lastPosition = x.position;
 

@@ -91,6 +91,10 @@ public:
     const StreamStats& stats() const { return stats_; }
     double tau0() const { return tau0_; }
     const std::vector<double>& lastFiltered() const { return filtered_; } // of the last batch
+    // A three-axis IMU's y and z gyros through the same filter (issue 17): one entry per sample of the last
+    // batch (NaN where the sample has no such axis or the table moves); empty when the batch has none.
+    const std::vector<double>& lastFilteredY() const { return filteredY_; }
+    const std::vector<double>& lastFilteredZ() const { return filteredZ_; }
     const allan::AllanCurve& allanCurve() const { return curve_; }
     const allan::NoiseFit& allanFit() const { return fit_; }
     std::size_t allanDwellSamples() const { return longestDwell_; } // positions plan: dwell behind the curve
@@ -111,7 +115,8 @@ public:
     std::size_t recordedCount() const;
 
 signals:
-    // Per batch: `filtered` has one entry per sample (NaN while the table moves).
+    // Per batch: `filtered` has one entry per sample (NaN while the table moves); the y and z gyros'
+    // filtered rates are lastFilteredY() / lastFilteredZ() while the signal is delivered.
     void samplesAdded(const QVector<northseek::Sample>& batch, const std::vector<double>& filtered);
     void statsChanged(const northseek::live::StreamStats& stats);
     void allanChanged(const northseek::allan::AllanCurve& curve, const northseek::allan::NoiseFit& fit);
@@ -143,7 +148,7 @@ private:
     // Filtered rate: the paper's filter state and the last sample's phase / position (restart rule).
     struct Filter;
     std::unique_ptr<Filter> filter_;
-    std::vector<double> filtered_;
+    std::vector<double> filtered_, filteredY_, filteredZ_;
 
     StreamStats stats_;
     std::uint64_t lastSeq_ = 0;

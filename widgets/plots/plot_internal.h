@@ -5,6 +5,7 @@
 
 #include <qcustomplot.h>
 
+#include <initializer_list>
 #include <vector>
 
 namespace northseek::widgets::detail {
@@ -32,5 +33,8 @@ void placeLegendAbove(QCustomPlot* plot, int wrap, const QMargins& margins);
 QPen pen(const QColor& colour, double width, Qt::PenStyle style = Qt::SolidLine);
 // Copies the vectors into the graph (keys sorted) in one go.
 void setGraphData(QCPGraph* graph, const std::vector<double>& keys, const std::vector<double>& values);
+// Puts the legend entries of `order` that are in the legend into that order (one order whatever order the
+// traces appeared in); nothing is rebuilt when they already are.
+void orderLegend(QCustomPlot* plot, std::initializer_list<QCPAbstractPlottable*> order);
 
 } // namespace northseek::widgets::detail

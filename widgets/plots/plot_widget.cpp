@@ -29,6 +29,10 @@ PlotColors plotColors(bool dark) {
         c.legendBackground = QColor(37, 40, 44, 220);
         c.raw = QColor(120, 140, 170);
         c.filtered = QColor(111, 178, 255);
+        c.rawY = QColor(205, 145, 90, 190);
+        c.rawZ = QColor(105, 175, 120, 190);
+        c.filteredY = QColor(255, 165, 70);
+        c.filteredZ = QColor(120, 220, 130);
         c.angle = QColor(205, 160, 255);
         c.fit = QColor(255, 110, 110);
         c.model = QColor(235, 235, 235);
@@ -53,6 +57,10 @@ PlotColors plotColors(bool dark) {
         c.legendBackground = QColor(255, 255, 255, 225);
         c.raw = QColor(150, 170, 200);
         c.filtered = QColor(20, 80, 190);
+        c.rawY = QColor(240, 175, 120, 190);
+        c.rawZ = QColor(140, 200, 150, 190);
+        c.filteredY = QColor(210, 95, 0);
+        c.filteredZ = QColor(25, 135, 55);
         c.angle = QColor(125, 70, 190);
         c.fit = QColor(205, 30, 40);
         c.model = QColor(40, 40, 40);
@@ -425,6 +433,22 @@ void styleLegend(QCPLegend* legend, const PlotColors& c, const QFont& font) {
     legend->setTextColor(c.foreground);
     legend->setFont(font);
     legend->setIconSize(22, 12);
+}
+
+void orderLegend(QCustomPlot* p, std::initializer_list<QCPAbstractPlottable*> order) {
+    std::vector<QCPAbstractPlottable*> now, want;
+    for (int i = 0; i < p->legend->itemCount(); ++i)
+        if (auto* item = qobject_cast<QCPPlottableLegendItem*>(p->legend->item(i)))
+            now.push_back(item->plottable());
+    for (QCPAbstractPlottable* g : order)
+        if (p->legend->hasItemWithPlottable(g))
+            want.push_back(g);
+    if (now == want)
+        return;
+    for (QCPAbstractPlottable* g : want)
+        g->removeFromLegend();
+    for (QCPAbstractPlottable* g : want)
+        g->addToLegend();
 }
 
 void setGraphData(QCPGraph* graph, const std::vector<double>& keys, const std::vector<double>& values) {

@@ -18,6 +18,9 @@ enum class PlotScheme { Auto, Light, Dark }; // Auto follows the widget's palett
 struct PlotColors {
     QColor background, foreground, grid, subGrid, legendBackground;
     QColor raw, filtered, angle, fit, model, measured, predicted, target, truth;
+    // A three-axis IMU's y and z gyros (issue 17): raw, filtered, and their points and fit against the table
+    // angle; hues apart from x's blue in both themes.
+    QColor rawY, rawZ, filteredY, filteredZ;
     QColor moveShade, settleShade, dwellShade, band;
     QColor terms[5]; // quantization, ARW, bias instability, RRW, rate ramp
 };

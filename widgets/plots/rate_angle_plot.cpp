@@ -22,6 +22,12 @@ struct RateAnglePlot::Impl {
     QCPGraph *raw = nullptr, *means = nullptr, *fit = nullptr, *residuals = nullptr, *zero = nullptr;
     QCPErrorBars *meanErr = nullptr, *residErr = nullptr;
     std::vector<PositionMean> positions;
+    // The y gyro of a three-axis IMU: its dwell means, sinusoid and residuals (empty: a single-axis
+    // estimate).
+    QCPGraph *meansY = nullptr, *fitY = nullptr, *residualsY = nullptr;
+    QCPErrorBars *meanErrY = nullptr, *residErrY = nullptr;
+    std::vector<PositionMean> positionsY;
+    bool hasY = false;
     // Raw scatter, thinned: every `stride`-th accepted sample is kept; the stride doubles when full.
     std::vector<std::pair<double, double>> rawPts;
     std::size_t rawSeen = 0, stride = 1;
@@ -63,6 +69,14 @@ RateAnglePlot::RateAnglePlot(QWidget* parent) : PlotWidget(parent), d_(std::make
     d.meanErr = new QCPErrorBars(x, y);
     d.meanErr->setDataPlottable(d.means);
     d.meanErr->removeFromLegend();
+    d.fitY = p->addGraph(x, y);
+    d.meansY = p->addGraph(x, y);
+    d.meansY->setLineStyle(QCPGraph::lsNone);
+    d.meanErrY = new QCPErrorBars(x, y);
+    d.meanErrY->setDataPlottable(d.meansY);
+    d.meanErrY->removeFromLegend();
+    d.fitY->removeFromLegend();
+    d.meansY->removeFromLegend();
     QCPAxis* rx = d.resid->axis(QCPAxis::atBottom);
     QCPAxis* ry = d.resid->axis(QCPAxis::atLeft);
     d.zero = p->addGraph(rx, ry);
@@ -74,6 +88,12 @@ RateAnglePlot::RateAnglePlot(QWidget* parent) : PlotWidget(parent), d_(std::make
     d.residErr = new QCPErrorBars(rx, ry);
     d.residErr->setDataPlottable(d.residuals);
     d.residErr->removeFromLegend();
+    d.residualsY = p->addGraph(rx, ry);
+    d.residualsY->setLineStyle(QCPGraph::lsNone);
+    d.residualsY->removeFromLegend();
+    d.residErrY = new QCPErrorBars(rx, ry);
+    d.residErrY->setDataPlottable(d.residualsY);
+    d.residErrY->removeFromLegend();
     d.raw->removeFromLegend();
 
     detail::placeLegendAbove(p, 3, QMargins(4, 2, 4, 2));
@@ -90,8 +110,11 @@ void RateAnglePlot::retranslate() {
     d_->resid->axis(QCPAxis::atLeft)->setLabel(tr("Residual (%1)").arg(unit));
     d_->resid->axis(QCPAxis::atBottom)->setLabel(tr("Table angle (°)"));
     d_->raw->setName(tr("Raw dwell samples"));
-    d_->means->setName(tr("Position mean ± 95 %"));
-    d_->fit->setName(tr("Fitted sinusoid"));
+    // With two axes every entry says its axis.
+    d_->means->setName(d_->hasY ? tr("x: mean ± 95 %") : tr("Position mean ± 95 %"));
+    d_->fit->setName(d_->hasY ? tr("x: fitted sinusoid") : tr("Fitted sinusoid"));
+    d_->meansY->setName(tr("y: mean ± 95 %"));
+    d_->fitY->setName(tr("y: fitted sinusoid"));
 }
 
 void RateAnglePlot::prepareData(int widthPx) {
@@ -137,6 +160,12 @@ void RateAnglePlot::applyColors(const PlotColors& c) {
     d_->residuals->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCircle, c.measured, c.background, 6));
     d_->residErr->setPen(detail::pen(c.measured, 1.2));
     d_->zero->setPen(detail::pen(c.fit, 1.2, Qt::DashLine));
+    d_->meansY->setPen(detail::pen(c.filteredY, 1.5));
+    d_->meansY->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssSquare, c.filteredY, c.background, 7));
+    d_->meanErrY->setPen(detail::pen(c.filteredY, 1.5));
+    d_->fitY->setPen(detail::pen(c.filteredY, 2.0, Qt::DashLine));
+    d_->residualsY->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssSquare, c.filteredY, c.background, 6));
+    d_->residErrY->setPen(detail::pen(c.filteredY, 1.2));
 }
 
 void RateAnglePlot::setPositionMeans(const std::vector<PositionMean>& means) {
@@ -164,12 +193,47 @@ void RateAnglePlot::clearFit() {
 void RateAnglePlot::setEstimate(const HeadingEstimate& e) {
     d_->positions = e.positions;
     hasFit_ = e.valid && std::isfinite(e.heading_deg) && std::isfinite(e.amplitude_dps);
+    // A three-axis estimate: the y axis' own part of the joint fit (axis_estimates; x is `positions`).
+    const bool hadY = d_->hasY;
+    d_->hasY = false;
+    d_->positionsY.clear();
+    for (const AxisEstimate& a : e.axis_estimates)
+        if (a.axis == "y" && !a.positions.empty()) {
+            d_->hasY = true;
+            d_->positionsY = a.positions;
+            yAzimuthDeg_ = a.azimuth_deg;
+            yBiasDps_ = std::isfinite(a.bias_dps) ? a.bias_dps : 0.0;
+        }
     if (hasFit_) {
         headingDeg_ = e.heading_deg;
         amplitudeDps_ = e.amplitude_dps;
         biasDps_ = std::isfinite(e.bias_dps) ? e.bias_dps : 0.0;
+        // The joint fit's (c, s) is the sinusoid in the data; a levelled heading is moved off it by the tilt
+        // correction (METHOD.md section 3.11), so the curves follow (c, s) whenever the estimate has them.
+        const bool components = !e.axis_estimates.empty() || e.tilt.applied;
+        const double amp = std::hypot(e.c_dps, e.s_dps);
+        if (components && std::isfinite(amp) && amp > 0.0) {
+            headingDeg_ = units::radToDeg(std::atan2(e.s_dps, e.c_dps));
+            amplitudeDps_ = amp;
+        }
     }
+    if (hadY != d_->hasY)
+        retranslate();
     rebuild();
+}
+
+int RateAnglePlot::axisCount() const {
+    return d_->hasY ? 2 : 1;
+}
+
+std::size_t RateAnglePlot::positionCount(int axis) const {
+    return axis == 0 ? d_->positions.size() : axis == 1 ? d_->positionsY.size() : 0;
+}
+
+double RateAnglePlot::modelYDps(double tableDeg) const {
+    if (!hasFit_ || !d_->hasY)
+        return 0.0;
+    return amplitudeDps_ * std::cos(units::degToRad(headingDeg_ + tableDeg + yAzimuthDeg_)) + yBiasDps_;
 }
 
 double RateAnglePlot::modelDps(double tableDeg) const {
@@ -224,6 +288,11 @@ void RateAnglePlot::setRateUnit(RateUnit unit) {
 
 void RateAnglePlot::clear() {
     d_->positions.clear();
+    d_->positionsY.clear();
+    if (d_->hasY) {
+        d_->hasY = false;
+        retranslate();
+    }
     d_->rawPts.clear();
     d_->rawSeen = 0;
     d_->stride = 1;
@@ -241,30 +310,59 @@ void RateAnglePlot::rebuild() {
     const double k = unit_ == RateUnit::DegPerHour ? 3600.0 : 1.0;
     double lo = std::numeric_limits<double>::infinity(), hi = -lo, rlo = 0.0, rhi = 0.0;
 
-    std::vector<PositionMean> pos = d.positions;
-    for (PositionMean& m : pos)
-        m.table_deg = angles::wrap360(m.table_deg);
-    std::stable_sort(pos.begin(), pos.end(),
-                     [](const PositionMean& a, const PositionMean& b) { return a.table_deg < b.table_deg; });
-    QVector<double> key, val, err, rval;
-    for (const PositionMean& m : pos) {
-        if (!std::isfinite(m.mean_rate_dps))
-            continue;
-        const double e = std::isfinite(m.sem_dps) ? kZ95 * m.sem_dps * k : 0.0;
-        const double resid = hasFit_ ? m.mean_rate_dps - modelDps(m.table_deg) : m.residual_dps;
-        key.push_back(m.table_deg);
-        val.push_back(m.mean_rate_dps * k);
-        err.push_back(e);
-        rval.push_back(resid * k);
-        lo = std::min(lo, m.mean_rate_dps * k - e);
-        hi = std::max(hi, m.mean_rate_dps * k + e);
-        rlo = std::min(rlo, resid * k - e);
-        rhi = std::max(rhi, resid * k + e);
+    // One axis' means with their 95 % bars and residuals against its model, sorted by table angle.
+    const auto drawAxis = [&](const std::vector<PositionMean>& positions, auto model, QCPGraph* means,
+                              QCPErrorBars* meanErr, QCPGraph* residuals, QCPErrorBars* residErr) {
+        std::vector<PositionMean> pos = positions;
+        for (PositionMean& m : pos)
+            m.table_deg = angles::wrap360(m.table_deg);
+        std::stable_sort(pos.begin(), pos.end(), [](const PositionMean& a, const PositionMean& b) {
+            return a.table_deg < b.table_deg;
+        });
+        QVector<double> key, val, err, rval;
+        for (const PositionMean& m : pos) {
+            if (!std::isfinite(m.mean_rate_dps))
+                continue;
+            const double e = std::isfinite(m.sem_dps) ? kZ95 * m.sem_dps * k : 0.0;
+            const double resid = hasFit_ ? m.mean_rate_dps - model(m.table_deg) : m.residual_dps;
+            key.push_back(m.table_deg);
+            val.push_back(m.mean_rate_dps * k);
+            err.push_back(e);
+            rval.push_back(resid * k);
+            lo = std::min(lo, m.mean_rate_dps * k - e);
+            hi = std::max(hi, m.mean_rate_dps * k + e);
+            rlo = std::min(rlo, resid * k - e);
+            rhi = std::max(rhi, resid * k + e);
+        }
+        means->setData(key, val, true);
+        meanErr->setData(err);
+        residuals->setData(key, rval, true);
+        residErr->setData(err);
+        if (key.isEmpty())
+            means->removeFromLegend();
+        else
+            means->addToLegend();
+        return !key.isEmpty();
+    };
+    drawAxis(
+        d.positions, [this](double a) { return modelDps(a); }, d.means, d.meanErr, d.residuals, d.residErr);
+    drawAxis(
+        d.hasY ? d.positionsY : std::vector<PositionMean>{}, [this](double a) { return modelYDps(a); },
+        d.meansY, d.meanErrY, d.residualsY, d.residErrY);
+    if (hasFit_ && d.hasY) {
+        QVector<double> fk, fv;
+        for (int a = -5; a <= 365; ++a) {
+            fk.push_back(a);
+            fv.push_back(modelYDps(a) * k);
+        }
+        d.fitY->setData(fk, fv, true);
+        d.fitY->addToLegend();
+        lo = std::min(lo, (yBiasDps_ - std::fabs(amplitudeDps_)) * k);
+        hi = std::max(hi, (yBiasDps_ + std::fabs(amplitudeDps_)) * k);
+    } else {
+        d.fitY->data()->clear();
+        d.fitY->removeFromLegend();
     }
-    d.means->setData(key, val, true);
-    d.meanErr->setData(err);
-    d.residuals->setData(key, rval, true);
-    d.residErr->setData(err);
 
     if (hasFit_) {
         QVector<double> fk, fv;
@@ -307,11 +405,7 @@ void RateAnglePlot::rebuild() {
         d.raw->data()->clear();
         d.raw->removeFromLegend();
     }
-    if (key.isEmpty())
-        d.means->removeFromLegend();
-    else
-        d.means->addToLegend();
-
+    detail::orderLegend(customPlot(), {d.raw, d.means, d.fit, d.meansY, d.fitY});
     if (!(lo <= hi)) {
         lo = -15.0 * k / 3600.0;
         hi = 15.0 * k / 3600.0;

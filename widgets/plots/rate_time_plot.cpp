@@ -13,6 +13,10 @@ namespace northseek::widgets {
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 enum Channel { Raw = 0, Filtered = 1, Angle = 2, Temp = 3 };
+// The IMU pyramid's channels: the y and z gyros, raw and filtered, and z outside the moves. The table turns
+// about z, so z reads the table's rate while it moves (tens of deg/s against the Earth's 15 deg/h): the rate
+// axis is ranged on z outside the moves, and a move's z runs off the plot rather than flattening the rest.
+enum AxisChannel { RawY = 0, RawZ = 1, FilteredY = 2, FilteredZ = 3, RawZStill = 4, AxisChannels = 5 };
 
 struct PhaseSpan {
     double t0, t1;
@@ -90,6 +94,9 @@ QCPRange padded(double lo, double hi, double minHalfSpan) {
 
 struct RateTimePlot::Impl {
     MinMaxPyramid data{4};
+    std::unique_ptr<MinMaxPyramid> axes; // y and z gyros: only once a sample has one
+    bool hasY = false, hasZ = false;
+    QCPGraph *rawY = nullptr, *rawZ = nullptr, *filteredY = nullptr, *filteredZ = nullptr;
     std::vector<PhaseSpan> spans;
     bool hasFiltered = false, hasAngle = false, hasTemp = false, phaseSeen[4] = {false, false, false, false};
     bool showRaw = true, showFiltered = true, showAngle = true, showPhases = true;
@@ -125,10 +132,20 @@ RateTimePlot::RateTimePlot(QWidget* parent) : PlotWidget(parent), d_(std::make_u
     QCPAxis* stripX = d_->strip->axis(QCPAxis::atBottom);
     QCPAxis* stripY = d_->strip->axis(QCPAxis::atLeft);
     QCPAxis* stripT = d_->strip->axis(QCPAxis::atRight);
+    // Drawn in creation order: a three-axis IMU's z, then y, under x (the single-axis trace every run has and
+    // the one the filtered strip and the heading start from), each in its own colour.
+    d_->rawZ = p->addGraph(p->xAxis, p->yAxis);
+    d_->rawY = p->addGraph(p->xAxis, p->yAxis);
     d_->raw = p->addGraph(p->xAxis, p->yAxis);
+    d_->filteredZ = p->addGraph(stripX, stripY);
+    d_->filteredY = p->addGraph(stripX, stripY);
     d_->filtered = p->addGraph(stripX, stripY);
     d_->angle = p->addGraph(p->xAxis, p->yAxis2);
     d_->temp = p->addGraph(stripX, stripT);
+    for (QCPGraph* g : {d_->rawY, d_->rawZ, d_->filteredY, d_->filteredZ}) {
+        g->setAdaptiveSampling(false);
+        g->removeFromLegend();
+    }
     for (int ph = 1; ph < 4; ++ph) {
         d_->phaseLegend[ph] = p->addGraph(p->xAxis, p->yAxis);
         d_->phaseLegend[ph]->removeFromLegend();
@@ -193,8 +210,15 @@ void RateTimePlot::retranslate() {
     d_->strip->axis(QCPAxis::atLeft)->setLabel(d_->titles[2]);
     d_->strip->axis(QCPAxis::atRight)->setLabel(d_->titles[3]);
     d_->temp->setName(tr("Temperature"));
-    d_->raw->setName(tr("Raw rate"));
-    d_->filtered->setName(tr("Filtered rate"));
+    // With more than one gyro axis every trace says its axis (and the raw ones their unit: the legend is read
+    // without the axis title).
+    const bool imu = d_->hasY || d_->hasZ;
+    d_->raw->setName(imu ? tr("x gyro (%1)").arg(unit) : tr("Raw rate"));
+    d_->rawY->setName(tr("y gyro (%1)").arg(unit));
+    d_->rawZ->setName(tr("z gyro (%1)").arg(unit));
+    d_->filtered->setName(imu ? tr("Filtered x") : tr("Filtered rate"));
+    d_->filteredY->setName(tr("Filtered y"));
+    d_->filteredZ->setName(tr("Filtered z"));
     d_->angle->setName(tr("Table angle"));
     d_->phaseLegend[static_cast<int>(Phase::Move)]->setName(tr("Moving"));
     d_->phaseLegend[static_cast<int>(Phase::Settle)]->setName(tr("Settling"));
@@ -207,9 +231,17 @@ void RateTimePlot::applyColors(const PlotColors& c) {
     detail::styleAxisRect(d_->strip, c, font());
     d_->temp->setPen(detail::pen(c.foreground, 1.0, Qt::DotLine));
     detail::styleLegend(p->legend, c, font());
-    d_->raw->setPen(detail::pen(c.raw, 1.0));
+    // Three noise bands over each other: x lets the y and z under it show through.
+    QColor rawX = c.raw;
+    if (d_->hasY || d_->hasZ)
+        rawX.setAlpha(170);
+    d_->raw->setPen(detail::pen(rawX, 1.0));
     d_->filtered->setPen(detail::pen(c.filtered, 2.0));
     d_->angle->setPen(detail::pen(c.angle, 1.5, Qt::DashLine));
+    d_->rawY->setPen(detail::pen(c.rawY, 1.0));
+    d_->rawZ->setPen(detail::pen(c.rawZ, 1.0));
+    d_->filteredY->setPen(detail::pen(c.filteredY, 2.0));
+    d_->filteredZ->setPen(detail::pen(c.filteredZ, 2.0));
     const QColor shade[4] = {QColor(0, 0, 0, 0), c.moveShade, c.settleShade, c.dwellShade};
     for (int ph = 0; ph < 4; ++ph)
         d_->phases->colour[ph] = d_->stripPhases->colour[ph] = shade[ph];
@@ -226,10 +258,29 @@ void RateTimePlot::appendSamples(const std::vector<Sample>& samples, const std::
                                                                                : nullptr);
 }
 
-void RateTimePlot::appendSamples(const Sample* s, std::size_t n, const double* filteredDps) {
+void RateTimePlot::appendSamples(const Sample* s, std::size_t n, const double* filteredDps,
+                                 const double* filteredYDps, const double* filteredZDps) {
     if (n == 0)
         return;
     Impl& d = *d_;
+    const bool wasImu = d.hasY || d.hasZ;
+    for (std::size_t i = 0; i < n; ++i) {
+        if (!d.axes && !std::isfinite(s[i].rate_y_dps) && !std::isfinite(s[i].rate_z_dps))
+            continue;
+        if (!d.axes)
+            d.axes = std::make_unique<MinMaxPyramid>(AxisChannels);
+        const double v[AxisChannels] = {
+            s[i].rate_y_dps, s[i].rate_z_dps, filteredYDps ? filteredYDps[i] : kNaN,
+            filteredZDps ? filteredZDps[i] : kNaN, s[i].phase == Phase::Move ? kNaN : s[i].rate_z_dps};
+        if (!std::isfinite(s[i].t_s) || !d.axes->append(s[i].t_s, v))
+            continue;
+        d.hasY = d.hasY || std::isfinite(v[RawY]);
+        d.hasZ = d.hasZ || std::isfinite(v[RawZ]);
+    }
+    if (!wasImu && (d.hasY || d.hasZ)) {
+        retranslate(); // the x trace's name now says its axis
+        restyle();
+    }
     d.data.reserve(d.data.size() + n);
     for (std::size_t i = 0; i < n; ++i) {
         const double v[4] = {s[i].rate_dps, filteredDps ? filteredDps[i] : kNaN, s[i].table_deg, s[i].temp_c};
@@ -256,6 +307,10 @@ void RateTimePlot::clear() {
     d_->data.clear();
     d_->spans.clear();
     d_->hasFiltered = d_->hasAngle = d_->hasTemp = false;
+    d_->axes.reset();
+    d_->hasY = d_->hasZ = false;
+    retranslate();
+    restyle();
     for (int ph = 0; ph < 4; ++ph) {
         d_->phaseSeen[ph] = false;
         if (d_->phaseLegend[ph])
@@ -334,6 +389,17 @@ void RateTimePlot::filteredRange(double& lo, double& hi) const {
 bool RateTimePlot::temperatureShown() const {
     return d_->temp->visible();
 }
+int RateTimePlot::axisCount() const {
+    return d_->hasZ ? 3 : d_->hasY ? 2 : 1;
+}
+std::size_t RateTimePlot::drawnAxisPoints(int axis, bool filtered) const {
+    const QCPGraph* const graphs[3][2] = {
+        {d_->raw, d_->filtered}, {d_->rawY, d_->filteredY}, {d_->rawZ, d_->filteredZ}};
+    if (axis < 0 || axis > 2)
+        return 0;
+    const QCPGraph* g = graphs[axis][filtered ? 1 : 0];
+    return g->visible() ? static_cast<std::size_t>(g->dataCount()) : 0;
+}
 
 void RateTimePlot::prepareData(int widthPx) {
     Impl& d = *d_;
@@ -349,13 +415,14 @@ void RateTimePlot::prepareData(int widthPx) {
     const int columns = std::max(10, widthPx);
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
     drawnPoints_ = 0;
-    auto fill = [&](QCPGraph* g, int channel, bool show, double factor, bool ranged) {
+    auto fillFrom = [&](const MinMaxPyramid& from, QCPGraph* g, int channel, bool show, double factor,
+                        bool ranged) {
         g->setVisible(show);
         if (!show) {
             g->data()->clear();
             return;
         }
-        d.data.decimate(channel, r.lower, r.upper, columns, d.keys, d.values);
+        from.decimate(channel, r.lower, r.upper, columns, d.keys, d.values);
         if (factor != 1.0)
             for (double& v : d.values)
                 v *= factor;
@@ -364,18 +431,46 @@ void RateTimePlot::prepareData(int widthPx) {
         detail::setGraphData(g, d.keys, d.values);
         drawnPoints_ += d.keys.size();
     };
+    auto fill = [&](QCPGraph* g, int channel, bool show, double factor, bool ranged) {
+        fillFrom(d.data, g, channel, show, factor, ranged);
+    };
+    const auto legend = [](QCPGraph* g, bool shown) {
+        if (shown)
+            g->addToLegend();
+        else
+            g->removeFromLegend();
+    };
+    // The IMU's y and z gyros share the rate axis with x (the same units, the Earth rate's sinusoid on x and
+    // y and a constant -omega sin(lat) on z), so all of them set its range.
+    const MinMaxPyramid empty(1);
+    const MinMaxPyramid& axes = d.axes ? *d.axes : empty;
     fill(d.raw, Raw, d.showRaw, scale, true);
+    fillFrom(axes, d.rawY, RawY, d.showRaw && d.hasY, scale, true);
+    fillFrom(axes, d.rawZ, RawZ, d.showRaw && d.hasZ, scale, false);
+    if (d.rawZ->visible()) {
+        axes.decimate(RawZStill, r.lower, r.upper, columns, d.keys, d.values);
+        for (double& v : d.values)
+            v *= scale;
+        yRangeOf(d.values, lo, hi);
+    }
+    legend(d.rawY, d.rawY->visible());
+    legend(d.rawZ, d.rawZ->visible());
     const double rlo = lo, rhi = hi;
     lo = std::numeric_limits<double>::infinity(), hi = -lo;
     fill(d.filtered, Filtered, d.showFiltered && d.hasFiltered, scale, false);
     double flo = lo, fhi = hi;
-    if (d.filtered->visible())
-        robustRangeOf(d.values, flo, fhi);
+    std::vector<double> filteredValues = d.filtered->visible() ? d.values : std::vector<double>{};
+    fillFrom(axes, d.filteredY, FilteredY, d.showFiltered && d.hasY, scale, false);
+    if (d.filteredY->visible())
+        filteredValues.insert(filteredValues.end(), d.values.begin(), d.values.end());
+    fillFrom(axes, d.filteredZ, FilteredZ, d.showFiltered && d.hasZ, scale, false);
+    if (d.filteredZ->visible())
+        filteredValues.insert(filteredValues.end(), d.values.begin(), d.values.end());
+    robustRangeOf(std::move(filteredValues), flo, fhi);
     lo = rlo, hi = rhi;
-    if (d.showFiltered && d.hasFiltered)
-        d.filtered->addToLegend();
-    else
-        d.filtered->removeFromLegend();
+    legend(d.filtered, d.showFiltered && d.hasFiltered);
+    legend(d.filteredY, d.filteredY->visible());
+    legend(d.filteredZ, d.filteredZ->visible());
     double alo = std::numeric_limits<double>::infinity(), ahi = -alo;
     const bool angle = d.showAngle && d.hasAngle;
     fill(d.angle, Angle, angle, 1.0, false);
@@ -399,6 +494,8 @@ void RateTimePlot::prepareData(int widthPx) {
     d.strip->axis(QCPAxis::atLeft)->setRange(padded(flo, fhi, scale * 1e-5));
     d.strip->axis(QCPAxis::atRight)->setVisible(d.hasTemp);
     d.strip->axis(QCPAxis::atRight)->setRange(padded(tlo, thi, 0.5));
+    detail::orderLegend(p, {d.raw, d.rawY, d.rawZ, d.filtered, d.filteredY, d.filteredZ, d.angle, d.temp,
+                            d.phaseLegend[1], d.phaseLegend[2], d.phaseLegend[3]});
     QCPAxis* const yAxes[4] = {p->yAxis, p->yAxis2, d.strip->axis(QCPAxis::atLeft),
                                d.strip->axis(QCPAxis::atRight)};
     for (int i = 0; i < 4; ++i)

@@ -3,7 +3,9 @@
 // filtered rate (the paper's filter) on its own autoscaled axis and the sensor temperature; the move / settle
 // / dwell phases shaded in both. Built for hours at 1 kHz: samples go into a min/max pyramid and every redraw
 // draws at most two points per pixel column of the visible range; wheel zoom and drag (time axis)
-// re-decimate. The rate axis follows the visible data. Double-click: show everything again.
+// re-decimate. The rate axis follows the visible data. Double-click: show everything again. A three-axis
+// IMU's y and z gyros (issue 17) are traces of their own on the same axes, raw above and filtered in the
+// strip, kept in a second pyramid that exists only once a sample carries them.
 #include "core/stream/sample.h"
 #include "widgets/plots/plot_widget.h"
 
@@ -22,8 +24,10 @@ public:
     ~RateTimePlot() override;
 
     // Appends a batch in stream order (times must not decrease; older samples are dropped). `filteredDps`,
-    // when given, holds the filtered rate of each sample (same count; NaN where there is none).
-    void appendSamples(const Sample* samples, std::size_t count, const double* filteredDps = nullptr);
+    // when given, holds the filtered rate of each sample (same count; NaN where there is none);
+    // `filteredYDps` / `filteredZDps` the same for a three-axis IMU's y and z gyros.
+    void appendSamples(const Sample* samples, std::size_t count, const double* filteredDps = nullptr,
+                       const double* filteredYDps = nullptr, const double* filteredZDps = nullptr);
     void appendSamples(const std::vector<Sample>& samples, const std::vector<double>& filteredDps = {});
     void clear() override;
 
@@ -52,6 +56,10 @@ public:
     // temperature trace is drawn (samples with a temperature).
     void filteredRange(double& lo, double& hi) const;
     bool temperatureShown() const;
+    // The gyro axes with a trace: 1 (x, the single-axis rate) up to 3 (x, y, z of an IMU); and the points
+    // the last redraw drew for axis 0..2's raw and filtered traces.
+    int axisCount() const;
+    std::size_t drawnAxisPoints(int axis, bool filtered) const;
 
 protected:
     void prepareData(int widthPx) override;
