@@ -165,13 +165,13 @@ int runSimulate(const QStringList& args) {
     };
     experiment::Sequencer seq(p, so);
     qint64 rows = 0, queuedCheck = 0;
-    constexpr qint64 kMaxQueuedRows = 1 << 20;
+    constexpr qint64 kMaxQueuedRows = 1 << 18;
     QString writeError;
     QObject::connect(&seq, &experiment::Sequencer::samplesReady, [&](const QVector<Sample>& batch) {
         rows += batch.size();
         if (!toCsv) {
             writer.append(batch);
-            // The models outrun the writer thread's formatting: past kMaxQueuedRows queued (~70 MB) wait
+            // The models outrun the writer thread's formatting: past kMaxQueuedRows queued (~19 MB) wait
             // for it, so memory stays bounded whatever the run's length.
             if (rows - queuedCheck >= 65536) {
                 queuedCheck = rows;

@@ -1,5 +1,7 @@
 #include "core/recording/session_writer.h"
+#include "core/math/parallel_for.h"
 #include "core/recording/estimate_json.h"
+#include "core/recording/sample_row_format.h"
 
 #include <QDateTime>
 #include <QDir>
@@ -34,15 +36,6 @@ void appendDouble(QByteArray& out, double v) {
     out.append(buf, static_cast<qsizetype>(res.ptr - buf));
 }
 
-// The IMU axes are floats in Sample: their shortest form reads back to the same float.
-void appendFloat(QByteArray& out, float v) {
-    if (!std::isfinite(v))
-        return; // empty field
-    char buf[24];
-    const auto res = std::to_chars(buf, buf + sizeof buf, v);
-    out.append(buf, static_cast<qsizetype>(res.ptr - buf));
-}
-
 void appendInt(QByteArray& out, long long v) {
     char buf[24];
     const auto res = std::to_chars(buf, buf + sizeof buf, v);
@@ -66,32 +59,35 @@ QString systemReason(int err) {
 
 // Writes the whole buffer; one syscall in the usual case. A write that fails part-way (ENOSPC, EIO, EFBIG)
 // is cut back to its last complete row, so the file never ends in a torn row: every row written stays
-// complete and readable (and nothing more is appended after the first error). *rows: the complete rows that
-// stayed.
-bool writeAll(QFile& f, const QByteArray& bytes, QString* error, qint64* rows = nullptr) {
+// complete and readable (and nothing more is appended after the first error). *rowsKept (on failure only):
+// the complete rows that stayed.
+bool writeAll(QFile& f, const char* data, qint64 size, QString* error, qint64* rowsKept = nullptr) {
     const int fd = f.handle();
     const off_t start = ::lseek(fd, 0, SEEK_END);
     qint64 done = 0;
-    while (done < bytes.size()) {
-        const ssize_t n = ::write(fd, bytes.constData() + done, static_cast<size_t>(bytes.size() - done));
+    while (done < size) {
+        const ssize_t n = ::write(fd, data + done, static_cast<size_t>(size - done));
         if (n < 0 && errno == EINTR)
             continue;
         if (n <= 0) {
             const int err = n < 0 ? errno : ENOSPC; // write(2) returning 0 for a non-empty buffer: no room
             *error = QStringLiteral("%1: %2").arg(f.fileName(), systemReason(err));
-            const qsizetype keep = done > 0 ? bytes.lastIndexOf('\n', done - 1) + 1 : 0;
+            const QByteArrayView written(data, done);
+            const qsizetype keep = done > 0 ? written.lastIndexOf('\n') + 1 : 0;
             if (start >= 0 && keep < done && ::ftruncate(fd, start + keep) != 0) {
                 // Cannot cut it back: the readers still drop an unterminated last line.
             }
-            if (rows)
-                *rows = keep > 0 ? bytes.left(keep).count('\n') : 0;
+            if (rowsKept)
+                *rowsKept = static_cast<qint64>(std::count(data, data + keep, '\n'));
             return false;
         }
         done += n;
     }
-    if (rows)
-        *rows = bytes.count('\n');
     return true;
+}
+
+bool writeAll(QFile& f, const QByteArray& bytes, QString* error) {
+    return writeAll(f, bytes.constData(), bytes.size(), error);
 }
 
 // session.json replaced atomically: written to a temporary file in the same folder, flushed to disk, then
@@ -169,24 +165,9 @@ QJsonObject sensorJson(const QString& name, const QString& spec, const NoiseMode
 }
 
 void appendSampleRow(QByteArray& out, const Sample& s, SampleAxes columns) {
-    appendDouble(out, s.t_s);
-    out.append(',');
-    appendDouble(out, s.rate_dps);
-    out.append(',');
-    if (columns == SampleAxes::Imu)
-        for (const float v : {s.rate_y_dps, s.rate_z_dps, s.acc_x_g, s.acc_y_g, s.acc_z_g}) {
-            appendFloat(out, v);
-            out.append(',');
-        }
-    appendDouble(out, s.table_deg);
-    out.append(',');
-    appendDouble(out, s.temp_c);
-    out.append(',');
-    const std::string_view phase = phaseName(s.phase);
-    out.append(phase.data(), static_cast<qsizetype>(phase.size()));
-    out.append(',');
-    if (s.position >= 0)
-        appendInt(out, s.position);
+    char row[kMaxSampleRowChars];
+    const char* end = formatSampleRow(row, s, columns);
+    out.append(row, static_cast<qsizetype>(end - row));
 }
 
 void appendEventRow(QByteArray& out, const stream::Event& e) {
@@ -212,6 +193,9 @@ struct SessionWriter::Impl {
     std::condition_variable wake;
     bool stopping = false;
     std::vector<Sample> pendingSamples;
+    // The storage of the queue drained last, handed back to pendingSamples at the next drain: appends fill
+    // pages already mapped instead of faulting in fresh ones for every batch (writer thread only).
+    std::vector<Sample> spareSamples;
     std::vector<stream::Event> pendingEvents;
     std::optional<QJsonObject> pendingSession;
     QString firstError;
@@ -265,6 +249,51 @@ struct SessionWriter::Impl {
         return !writeAll(samples, QByteArray(samplesHeader(chosen)).append('\n'), error);
     }
 
+    // A long queue (a simulation, a writer that fell behind) is formatted in chunks of kChunkRows on all
+    // cores, each chunk into its own reused buffer, and written in order, one write(2) a chunk; stats count
+    // each chunk as it lands, so a producer that waits for the writer (simulate) sees steady progress.
+    static constexpr std::size_t kChunkRows = std::size_t(1) << 15;
+    // Past this many queued rows, append() wakes the writer instead of letting it sleep out its 250 ms.
+    static constexpr std::size_t kPromptRows = std::size_t(1) << 16;
+    std::vector<std::unique_ptr<char[]>> chunkBuffers; // kChunkRows * kMaxSampleRowChars each; untouched
+                                                       // pages of a buffer are never made resident
+    void writeSamples(const std::vector<Sample>& s) {
+        const std::size_t chunks = (s.size() + kChunkRows - 1) / kChunkRows;
+        const unsigned threads = static_cast<unsigned>(std::min<std::size_t>(hardwareThreads(), chunks));
+        while (chunkBuffers.size() < threads)
+            chunkBuffers.emplace_back(new char[kChunkRows * kMaxSampleRowChars]); // not zeroed: see above
+        std::vector<qint64> lengths(threads);
+        for (std::size_t first = 0; first < chunks; first += threads) {
+            const std::size_t group = std::min<std::size_t>(threads, chunks - first);
+            parallelFor(group, threads, [&](std::size_t i) {
+                const std::size_t begin = (first + i) * kChunkRows;
+                const std::size_t end = std::min(s.size(), begin + kChunkRows);
+                char* const start = chunkBuffers[i].get();
+                char* p = start;
+                for (std::size_t r = begin; r < end; ++r) {
+                    p = formatSampleRow(p, s[r], columns);
+                    *p++ = '\n';
+                }
+                lengths[i] = p - start;
+            });
+            for (std::size_t i = 0; i < group; ++i) {
+                const std::size_t begin = (first + i) * kChunkRows;
+                auto rows = static_cast<qint64>(std::min(s.size(), begin + kChunkRows) - begin);
+                QString error;
+                const bool ok = writeAll(samples, chunkBuffers[i].get(), lengths[i], &error, &rows);
+                {
+                    std::lock_guard<std::mutex> lock(mutex);
+                    stats.samples += rows;
+                    ++stats.writes;
+                }
+                if (!ok) {
+                    setError(error);
+                    return;
+                }
+            }
+        }
+    }
+
     // Moves what is queued out under the lock and writes it without holding it.
     void drain() {
         std::vector<Sample> s;
@@ -273,6 +302,7 @@ struct SessionWriter::Impl {
         {
             std::lock_guard<std::mutex> lock(mutex);
             s.swap(pendingSamples);
+            pendingSamples.swap(spareSamples);
             e.swap(pendingEvents);
             session.swap(pendingSession);
         }
@@ -291,23 +321,10 @@ struct SessionWriter::Impl {
             if (writeHeader(threeAxes ? SampleAxes::Imu : SampleAxes::Single, &error))
                 setError(error);
         }
-        if (!s.empty() && !failed()) {
-            QByteArray bytes;
-            bytes.reserve(static_cast<qsizetype>(s.size()) * (columns == SampleAxes::Imu ? 120 : 56));
-            for (const Sample& x : s) {
-                appendSampleRow(bytes, x, columns);
-                bytes.append('\n');
-            }
-            qint64 rows = 0;
-            const bool ok = writeAll(samples, bytes, &error, &rows);
-            {
-                std::lock_guard<std::mutex> lock(mutex);
-                stats.samples += rows;
-                ++stats.writes;
-            }
-            if (!ok)
-                setError(error);
-        }
+        if (!s.empty() && !failed())
+            writeSamples(s);
+        s.clear();
+        spareSamples.swap(s);
         if (!e.empty() && !failed()) {
             QByteArray bytes;
             for (const auto& x : e) {
@@ -337,7 +354,8 @@ struct SessionWriter::Impl {
             bool stop;
             {
                 std::unique_lock<std::mutex> lock(mutex);
-                wake.wait_for(lock, 250ms, [this] { return stopping; });
+                wake.wait_for(lock, 250ms,
+                              [this] { return stopping || pendingSamples.size() >= kPromptRows; });
                 stop = stopping;
             }
             drain();
@@ -412,8 +430,14 @@ bool SessionWriter::open(const QString& dir, const QJsonObject& session,
 }
 
 void SessionWriter::append(const QVector<Sample>& samples) {
-    std::lock_guard<std::mutex> lock(d->mutex);
-    d->pendingSamples.insert(d->pendingSamples.end(), samples.cbegin(), samples.cend());
+    bool prompt = false;
+    {
+        std::lock_guard<std::mutex> lock(d->mutex);
+        d->pendingSamples.insert(d->pendingSamples.end(), samples.cbegin(), samples.cend());
+        prompt = d->pendingSamples.size() >= Impl::kPromptRows;
+    }
+    if (prompt)
+        d->wake.notify_one();
 }
 
 void SessionWriter::append(const stream::Event& event) {

@@ -21,7 +21,7 @@ GyroModel::GyroModel(const SensorSpec& spec, double heading_deg, double latitude
       ramp_dps2_(units::degPerH2ToDegPerS2(spec.noise.rate_ramp_deg_per_h2)),
       quant_deg_(spec.noise.quantization_deg), white_rng_(subSeed(seed, 1)), flicker_rng_(subSeed(seed, 2)),
       rrw_rng_(subSeed(seed, 3)), quant_rng_(subSeed(seed, 4)), popcorn_rng_(subSeed(seed, 5)),
-      vibration_rng_(subSeed(seed, 6)) {
+      vibration_rng_(subSeed(seed, 6)), sinMisalignment_(std::sin(units::degToRad(spec.misalignment_deg))) {
     // Own stream: adding a line leaves every other process of the same seed unchanged.
     for (std::size_t i = 0; i < spec.vibration.size(); ++i)
         vibration_phase_rad_.push_back(2.0 * units::pi * vibration_rng_.uniform());
@@ -41,8 +41,13 @@ GyroModel::GyroModel(const SensorSpec& spec, double heading_deg, double latitude
 
 double GyroModel::temperatureC(double t) const {
     const TemperatureProfile& p = spec_.temperature;
-    return p.final_c + (p.start_c - p.final_c) * std::exp(-t / p.warmup_tau_s) +
-           p.slow_amplitude_c * std::sin(2.0 * units::pi * t / p.slow_period_s);
+    // Every sample asks: a term whose coefficient is zero adds exactly +0, so its exp or sin is skipped (the
+    // same double, a tenth of a simulation's time for a sensor held at one temperature).
+    double c = p.final_c;
+    c = p.start_c != p.final_c ? c + (p.start_c - p.final_c) * std::exp(-t / p.warmup_tau_s) : c + 0.0;
+    c = p.slow_amplitude_c != 0.0 ? c + p.slow_amplitude_c * std::sin(2.0 * units::pi * t / p.slow_period_s)
+                                  : c + 0.0;
+    return c;
 }
 
 // The Earth rate in the body (frames of imu_frames.h): w_b = Rz(psi + theta)^T R_tilt^T w_n, with
@@ -57,9 +62,14 @@ double GyroModel::earthRateDps(double table_deg) const {
 }
 
 double GyroModel::rateAt(double t, double table_deg, double table_rate_dps) {
+    // The Earth rate is a pure function of the table angle: while the angle stays (a dwell, a static run)
+    // the last one is reused, bit for bit, without its trigonometry.
+    if (!(table_deg == earthMemoDeg_)) {
+        earthMemoDeg_ = table_deg;
+        earthMemoDps_ = earthRateDps(table_deg);
+    }
     // Table rotation is clockwise from above (about -up); an axis raised by delta sees -sin(delta) of it.
-    return rateFromTrue(t, earthRateDps(table_deg),
-                        -std::sin(units::degToRad(spec_.misalignment_deg)) * table_rate_dps);
+    return rateFromTrue(t, earthMemoDps_, -sinMisalignment_ * table_rate_dps);
 }
 
 double GyroModel::rateFromTrue(double t, double earth_dps, double table_leak_dps) {

@@ -8,6 +8,7 @@
 #include "core/math/noise/sensor_spec.h"
 
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -63,6 +64,9 @@ private:
     double ramp_dps2_;          // R
     double quant_deg_;          // Q
     Random white_rng_, flicker_rng_, rrw_rng_, quant_rng_, popcorn_rng_, vibration_rng_;
+    double sinMisalignment_; // sin(spec.misalignment_deg), for the table-rate leak
+    double earthMemoDeg_ = std::numeric_limits<double>::quiet_NaN(); // rateAt's last table angle ...
+    double earthMemoDps_ = 0.0;                                      // ... and its earthRateDps
     std::vector<double> vibration_phase_rad_; // one per spec.vibration line, drawn from the seed
     double popcorn_sign_ = 1.0;               // state of the random telegraph signal (spec.popcorn_*)
     FlickerBank flicker_;
