@@ -17,6 +17,48 @@ double median(std::vector<double>& v) {
     return *mid;
 }
 
+// The k-th smallest of a[0, n) (a is reordered), for the block medians: quickselect whose partition passes
+// have no data-dependent branch (a swap every step, the boundary moved by the comparison), which on noise
+// (every comparison a coin toss) is ~3x std::nth_element's mispredicted branches. The order statistic is
+// one value, so the result is nth_element's exactly. Each round splits off the values below the pivot, then
+// those equal to it (quantized rates repeat a lot), so it always shrinks. Finite values only.
+double kthSmallest(double* a, std::size_t n, std::size_t k) {
+    std::size_t lo = 0, hi = n;
+    while (hi - lo > 12) {
+        const double x = a[lo], y = a[lo + (hi - lo) / 2], z = a[hi - 1];
+        const double p = std::max(std::min(x, y), std::min(std::max(x, y), z)); // median of three
+        std::size_t lt = lo;
+        for (std::size_t j = lo; j < hi; ++j) {
+            const double v = a[j];
+            a[j] = a[lt];
+            a[lt] = v;
+            lt += v < p;
+        }
+        if (k < lt) {
+            hi = lt;
+            continue;
+        }
+        std::size_t eq = lt;
+        for (std::size_t j = lt; j < hi; ++j) {
+            const double v = a[j];
+            a[j] = a[eq];
+            a[eq] = v;
+            eq += v == p;
+        }
+        if (k < eq)
+            return p;
+        lo = eq;
+    }
+    for (std::size_t i = lo + 1; i < hi; ++i) { // insertion sort of the last few
+        const double v = a[i];
+        std::size_t j = i;
+        for (; j > lo && a[j - 1] > v; --j)
+            a[j] = a[j - 1];
+        a[j] = v;
+    }
+    return a[k];
+}
+
 } // namespace
 
 SpikeReport findSpikes(const double* rates, std::size_t n, const SpikeOptions& options) {
@@ -37,7 +79,11 @@ SpikeReport findSpikes(const double* rates, std::size_t n, const SpikeOptions& o
         for (std::size_t b = task * perTask; b < std::min(blocks, (task + 1) * perTask); ++b) {
             const std::size_t lo = b * block, hi = b + 1 == blocks ? n : lo + block;
             scratch.assign(rates + lo, rates + hi);
-            level[b] = median(scratch);
+            const bool finite =
+                std::all_of(scratch.begin(), scratch.end(), [](double v) { return std::isfinite(v); });
+            // A NaN has no rank: such a block keeps nth_element's answer, whatever it is.
+            level[b] =
+                finite ? kthSmallest(scratch.data(), scratch.size(), scratch.size() / 2) : median(scratch);
         }
     });
     auto levelOf = [&](std::size_t i) { return level[std::min(i / block, blocks - 1)]; };
@@ -65,12 +111,18 @@ SpikeReport findSpikes(const double* rates, std::size_t n, const SpikeOptions& o
     std::vector<Found> found(threads);
     parallelFor(threads, threads, [&](std::size_t t) {
         const std::size_t lo = n * t / threads, hi = n * (t + 1) / threads;
-        for (std::size_t i = lo; i < hi; ++i) {
-            const double d = std::fabs(rates[i] - levelOf(i));
-            if (d > report.threshold_dps || !std::isfinite(rates[i])) {
-                found[t].indices.push_back(i);
-                if (std::isfinite(d))
-                    found[t].largest = std::max(found[t].largest, d);
+        // Block by block: one level for a run of samples, not a division per sample.
+        for (std::size_t i = lo; i < hi;) {
+            const std::size_t b = std::min(i / block, blocks - 1);
+            const std::size_t stop = std::min(hi, b + 1 == blocks ? n : (b + 1) * block);
+            const double lv = level[b];
+            for (; i < stop; ++i) {
+                const double d = std::fabs(rates[i] - lv);
+                if (d > report.threshold_dps || !std::isfinite(rates[i])) {
+                    found[t].indices.push_back(i);
+                    if (std::isfinite(d))
+                        found[t].largest = std::max(found[t].largest, d);
+                }
             }
         }
     });

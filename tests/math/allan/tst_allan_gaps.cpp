@@ -161,6 +161,55 @@ private slots:
         QVERIFY(r.largest_dps > 14.0);
     }
 
+    // The spike test against outliers.h's rule written out with std::nth_element (the block medians, the
+    // MAD and the 99.9 % quantile of every n / 1e6-th deviation, the threshold), on continuous noise and on
+    // quantized noise full of ties (a 0.02 deg/s step, as a real part's output), with a last partial block
+    // and spikes in it: the same sigma and threshold to the bit, the same indices.
+    void spikeTestIsItsRuleExactly() {
+        const std::size_t n = 2000050, block = 101;
+        auto check = [&](const std::vector<double>& y) {
+            const std::size_t blocks = n / block;
+            std::vector<double> level(blocks);
+            for (std::size_t b = 0; b < blocks; ++b) {
+                std::vector<double> s(y.begin() + static_cast<long>(b * block),
+                                      b + 1 == blocks ? y.end()
+                                                      : y.begin() + static_cast<long>((b + 1) * block));
+                std::nth_element(s.begin(), s.begin() + static_cast<long>(s.size() / 2), s.end());
+                level[b] = s[s.size() / 2];
+            }
+            auto dev = [&](std::size_t i) {
+                return std::fabs(y[i] - level[std::min(i / block, blocks - 1)]);
+            };
+            std::vector<double> d;
+            for (std::size_t i = 0; i < n; i += n / 1000000)
+                d.push_back(dev(i));
+            std::nth_element(d.begin(), d.begin() + static_cast<long>(d.size() / 2), d.end());
+            const double sigma = 1.4826 * d[d.size() / 2];
+            const auto q = d.begin() + static_cast<long>(0.999 * static_cast<double>(d.size() - 1));
+            std::nth_element(d.begin(), q, d.end());
+            const double threshold = std::max(8.0 * sigma, 3.0 * *q);
+            std::vector<std::size_t> expected;
+            for (std::size_t i = 0; i < n; ++i)
+                if (dev(i) > threshold)
+                    expected.push_back(i);
+            const SpikeReport r = findSpikes(y.data(), y.size());
+            QVERIFY(r.robust_sigma == sigma); // exactly (QCOMPARE on doubles would allow a few ulps)
+            QVERIFY(r.threshold_dps == threshold);
+            QCOMPARE(r.indices, expected);
+            QVERIFY(expected.size() >= 3);
+        };
+        noise::Random rng(11);
+        std::vector<double> y(n);
+        for (double& v : y)
+            v = 0.15 * rng.gaussian();
+        for (std::size_t i : {std::size_t(5), std::size_t(777777), n - 3})
+            y[i] += 3.0;
+        check(y);
+        for (double& v : y)
+            v = 0.02 * std::round(v / 0.02);
+        check(y);
+    }
+
     // End to end: a log with lost lines is measured, not refused; the kinds that need the phase say why.
     void cliMeasuresAcrossLostLines() {
         QTemporaryDir dir;
