@@ -7,7 +7,8 @@ northseek_target_warnings(northseek_cli_support)
 
 add_executable(northseek-cli
     cli/main.cpp cli/cmd_allan.cpp cli/cmd_analyze.cpp cli/cmd_plan.cpp cli/cmd_run.cpp cli/cmd_simulate.cpp
-    cli/cmd_ports.cpp)
+    cli/cmd_ports.cpp cli/table_gyro_options.h cli/table_gyro_options.cpp
+    cli/simulate_table_gyros.h cli/simulate_table_gyros.cpp)
 target_link_libraries(northseek-cli PRIVATE northseek_cli_support northseek_core northseek_resources)
 northseek_target_warnings(northseek-cli)
 

@@ -3,6 +3,7 @@
 // ...).
 #include "app/cli/cli_support.h"
 #include "app/cli/commands.h"
+#include "app/cli/table_gyro_options.h"
 #include "core/analysis/recorded_run.h"
 #include "core/math/noise/sensor_spec.h"
 #include "core/math/northfinding/estimators.h"
@@ -67,9 +68,11 @@ QString describeImu(const HeadingEstimate& e) {
                                     .arg(a.sigma_deg, 0, 'f', 2)
                               : QStringLiteral("%1 alone: %2")
                                     .arg(QString::fromStdString(a.axis), QString::fromStdString(a.error)));
+        QStringList names;
+        for (const std::string& a : e.axes)
+            names << QString::fromStdString(a);
         t += QStringLiteral("  axes %1 fused (%2)\n")
-                 .arg(QString::fromStdString(e.axes.front() + (e.axes.size() > 1 ? "+" + e.axes[1] : "")),
-                      parts.join(QStringLiteral(", ")));
+                 .arg(names.join(QLatin1Char('+')), parts.join(QStringLiteral(", ")));
     }
     if (e.tilt.valid) {
         t +=
@@ -159,8 +162,18 @@ int runAnalyze(const QStringList& args) {
             "Correct the heading for the table tilt the accelerometers measure: auto (default, when "
             "the log has accelerometer columns) or off (tilt reported, not applied)."),
         QStringLiteral("L"), QStringLiteral("auto"));
+    const QCommandLineOption gyroOpt(
+        QStringLiteral("gyro"),
+        QStringLiteral(
+            "One more single-axis gyro on the table, fused by the fit: its column rate_NAME_dps, "
+            "its sensitive axis at AZIMUTH_DEG clockwise from the rate column's gyro, and its noise "
+            "model (preset or JSON, as --sensor; default: its dwells' scatter). Repeatable; the "
+            "log's own rate_NAME_dps columns with '# gyro_NAME_azimuth_deg:' lines are fused "
+            "without it."),
+        QStringLiteral("NAME=AZIMUTH_DEG[,SENSOR]"));
     const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print JSON."));
-    parser.addOptions({latitude, method, drift, temperature, sensor, settle, axesOpt, levelOpt, json});
+    parser.addOptions(
+        {latitude, method, drift, temperature, sensor, settle, axesOpt, levelOpt, gyroOpt, json});
     if (const int rc =
             parseOrExit(parser, command, QStringLiteral("Heading from a gyro log or session."), args);
         rc >= 0)
@@ -201,6 +214,11 @@ int runAnalyze(const QStringList& args) {
     dwell.settle_s = parser.value(settle).toDouble(&ok);
     if (!ok || !(dwell.settle_s >= 0.0) || !std::isfinite(dwell.settle_s))
         return fail(command, QStringLiteral("--settle-s must be a number >= 0"), UsageError);
+    for (const QString& spec : parser.values(gyroOpt)) {
+        GyroSpec g;
+        if (QString why; !parseGyroSpec(spec, &g, &why))
+            return fail(command, why, UsageError);
+    }
     std::optional<NoiseModel> noise;
     if (parser.isSet(sensor)) {
         NoiseModel nm;
@@ -252,7 +270,12 @@ int runAnalyze(const QStringList& args) {
     options.dwell = dwell;
     options.axes = *axes;
     options.level = *level;
-    const analysis::AnalysisResult result = analysis::analyze(log.samples, options);
+    std::vector<analysis::TableGyro> tableGyros;
+    QJsonArray gyrosJson;
+    if (QString why;
+        !loadTableGyros(pos.first(), log, readOptions, parser.values(gyroOpt), &tableGyros, &gyrosJson, &why))
+        return fail(command, why, BadInput);
+    const analysis::AnalysisResult result = analysis::analyze(log.samples, options, tableGyros);
     if (!result.error.empty())
         return fail(command, QStringLiteral("%1: %2").arg(file, QString::fromStdString(result.error)),
                     BadInput);
@@ -271,6 +294,8 @@ int runAnalyze(const QStringList& args) {
         if (parser.isSet(json)) {
             QJsonObject o = recording::headingEstimateToJson(e);
             o.insert(QStringLiteral("file"), file);
+            if (!gyrosJson.isEmpty())
+                o.insert(QStringLiteral("gyros"), gyrosJson);
             printOut(QString::fromUtf8(QJsonDocument(o).toJson(QJsonDocument::Indented)));
         } else {
             printOut(noiseLine + describe(e));
@@ -288,6 +313,8 @@ int runAnalyze(const QStringList& args) {
         o.insert(QStringLiteral("file"), file);
         o.insert(QStringLiteral("latitude_deg"), options.latitude_deg);
         o.insert(QStringLiteral("methods"), arr);
+        if (!gyrosJson.isEmpty())
+            o.insert(QStringLiteral("gyros"), gyrosJson);
         printOut(QString::fromUtf8(QJsonDocument(o).toJson(QJsonDocument::Indented)));
     } else {
         printOut(noiseLine + text);

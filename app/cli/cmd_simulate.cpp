@@ -2,6 +2,7 @@
 // time), through the same sequencer as `run`, so the file has the same phases, positions and format.
 #include "app/cli/cli_support.h"
 #include "app/cli/commands.h"
+#include "app/cli/simulate_table_gyros.h"
 #include "core/experiment/experiment.h"
 #include "core/experiment/model_bench.h"
 #include "core/experiment/plan.h"
@@ -58,6 +59,11 @@ int runSimulate(const QStringList& args) {
          "Simulate a three-axis IMU (three gyros and three accelerometers; the sensor JSON's tilt_deg, "
          "tilt_azimuth_deg and imu keys) and write every axis: rate_x_dps,rate_y_dps,rate_z_dps,acc_x_g,"
          "acc_y_g,acc_z_g."},
+        {"gyro",
+         "One more single-axis gyro on the table (repeatable; FILE.csv only): its sensitive axis AZIMUTH_DEG "
+         "clockwise from the x gyro's, its sensor a preset or JSON (default --sensor), written as "
+         "rate_NAME_dps with '# gyro_NAME_azimuth_deg:' (analyze fuses it).",
+         "NAME=AZIMUTH_DEG[,SENSOR]"},
         {"json", "Print the summary as JSON (it is JSON anyway; kept for symmetry with the other commands)."},
     });
     if (const int rc = parseOrExit(parser, kCmd,
@@ -102,6 +108,16 @@ int runSimulate(const QStringList& args) {
     const recording::SampleAxes axes = imu ? recording::SampleAxes::Imu : recording::SampleAxes::Single;
     const QString out = parser.value("out");
     const bool toCsv = out.endsWith(QLatin1String(".csv"), Qt::CaseInsensitive);
+    SimulatedTableGyros tableGyros;
+    if (parser.isSet("gyro")) {
+        if (!toCsv)
+            return fail(kCmd,
+                        QStringLiteral("--gyro writes its columns to --out FILE.csv only (a session's "
+                                       "recorder holds one gyro)"),
+                        UsageError);
+        if (!tableGyros.setUp(parser.values("gyro"), *sensor, heading, latitude, seed, &error))
+            return fail(kCmd, error, BadInput);
+    }
     const QString started = QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs);
     QJsonObject simJson{{"heading_deg", heading},
                         {"sensor", QString::fromStdString(sensor->name)},
@@ -129,7 +145,7 @@ int runSimulate(const QStringList& args) {
         if (const auto recorded = recording::recordedSensor(session)) // the model as analyze will read it
             noise = recorded->noise;
     }
-    const std::vector<std::pair<QString, QString>> meta{
+    std::vector<std::pair<QString, QString>> meta{
         {QStringLiteral("latitude_deg"), QString::number(latitude, 'g', QLocale::FloatingPointShortest)},
         {QStringLiteral("plan"), plan.plan->name},
         {QStringLiteral("simulated_heading_deg"),
@@ -137,6 +153,7 @@ int runSimulate(const QStringList& args) {
         {QStringLiteral("sensor"), QString::fromStdString(sensor->name)},
         {QStringLiteral("seed"), QString::number(seed)},
         {QStringLiteral("software"), QString::fromStdString(versionLine("northseek-cli"))}};
+    tableGyros.addMetadata(meta);
 
     // Sinks: a session folder through the recorder, or one CSV file written here in the same format.
     recording::SessionWriter writer;
@@ -151,7 +168,7 @@ int runSimulate(const QStringList& args) {
             return fail(kCmd, QStringLiteral("%1: %2").arg(out, csv.errorString()), BadInput);
         for (const auto& [k, v] : meta)
             buffer.append("# ").append(k.toUtf8()).append(": ").append(v.toUtf8()).append('\n');
-        buffer.append(recording::samplesHeader(axes)).append('\n');
+        buffer.append(recording::samplesHeader(axes)).append(tableGyros.headerSuffix()).append('\n');
     } else if (!writer.open(out, session, meta, &error, axes)) {
         return fail(kCmd, error, BadInput);
     }
@@ -182,6 +199,8 @@ int runSimulate(const QStringList& args) {
         }
         for (const Sample& s : batch) {
             recording::appendSampleRow(buffer, s, axes);
+            if (!tableGyros.empty())
+                tableGyros.appendRates(buffer, s);
             buffer.append('\n');
         }
         if (buffer.size() > (1 << 20)) {

@@ -1,5 +1,6 @@
 #include "core/analysis/analysis.h"
 #include "core/analysis/imu_axes.h"
+#include "core/analysis/table_gyros.h"
 
 #include "core/math/allan/outliers.h"
 #include "core/math/filter/heading_kalman.h"
@@ -156,6 +157,7 @@ struct Context {
     // The three-axis part (imu_axes.h): the channels' dwell means and the gyro axes the fit uses.
     detail::ImuChannels imu;
     bool useX = true, useY = false;
+    std::vector<AxisInput> tableGyros; // several gyros on one table (table_gyros.h), fused by the fit
     const std::optional<NoiseModel>& noise() const { return options.noise ? checked : inferred; }
 };
 
@@ -206,8 +208,8 @@ HeadingEstimate fit(const Context& c) {
     if (c.rotating)
         return continuous(c);
     // More than the x axis: the joint fit, each axis with its own noise weighting (METHOD.md section 3.10).
-    if (c.useY)
-        return detail::fitAxes(c.imu, c.useX, c.useY, c.options);
+    if (c.useY || !c.tableGyros.empty())
+        return detail::fitAxes(c.imu, c.useX, c.useY, c.options, c.tableGyros);
     FitOptions fo;
     fo.latitude_deg = c.options.latitude_deg;
     fo.drift = c.options.drift;
@@ -348,6 +350,11 @@ bool isRotating(const std::vector<Sample>& samples) {
 }
 
 AnalysisResult analyze(const std::vector<Sample>& samples, const AnalysisOptions& options) {
+    return analyze(samples, options, {});
+}
+
+AnalysisResult analyze(const std::vector<Sample>& samples, const AnalysisOptions& options,
+                       const std::vector<TableGyro>& gyros) {
     AnalysisResult r;
     if (const std::string bad = validateLatitude(options.latitude_deg); !bad.empty()) {
         r.error = bad;
@@ -372,7 +379,8 @@ AnalysisResult analyze(const std::vector<Sample>& samples, const AnalysisOptions
               {},
               {},
               true,
-              false};
+              false,
+              {}};
     // A positions run is never a rotation (its moves add up to turns); a rotation is one whatever its
     // samples say; a bare log is a rotation when the table turned a revolution with no dwell in it.
     if (options.shape != RunShape::Continuous)
@@ -391,6 +399,24 @@ AnalysisResult analyze(const std::vector<Sample>& samples, const AnalysisOptions
     // A rotation is fitted on the x axis alone (the continuous regression runs on the samples' rate).
     if (c.rotating)
         c.useX = true, c.useY = false;
+    // The table gyros join the fit of every axis (--axes auto); an axis named explicitly keeps to itself.
+    std::vector<std::string> gyroNotes;
+    if (!gyros.empty() && !c.rotating && options.axes == Axes::Auto) {
+        if (std::string bad = detail::tableGyroAxes(c.samples, gyros, options.dwell, options.replace_spikes,
+                                                    c.tableGyros, gyroNotes);
+            !bad.empty()) {
+            r.error = std::move(bad);
+            return r;
+        }
+        // A single-axis stream has no channel means (imuChannels skips them): the x axis' are the fit's own.
+        if (c.imu.means.rate_x.empty())
+            c.imu.means.rate_x = c.means;
+    } else if (!gyros.empty()) {
+        gyroNotes.push_back(c.rotating
+                                ? "the table gyros are not used: a rotation is fitted on the x axis alone"
+                                : "the table gyros are not used: --axes " +
+                                      std::string(axesName(options.axes)) + " fits those axes alone");
+    }
     if (options.method != Method::All) {
         HeadingEstimate e = run(c, options.method);
         r.estimates.push_back(std::move(e));
@@ -406,6 +432,10 @@ AnalysisResult analyze(const std::vector<Sample>& samples, const AnalysisOptions
         if (e.axes.empty())
             e.axes = {"x"};
     detail::levelAndCheckLatitude(r.estimates, c.imu, options, c.rotating);
+    // What the gyros' own checks found belongs to the fit that used them; that they were left out, to all.
+    for (HeadingEstimate& e : r.estimates)
+        if (c.tableGyros.empty() || e.method == "fit")
+            e.diagnostics.insert(e.diagnostics.end(), gyroNotes.begin(), gyroNotes.end());
     if (!spikeNote.empty())
         for (HeadingEstimate& e : r.estimates)
             e.diagnostics.push_back(spikeNote);

@@ -78,6 +78,22 @@ struct AnalysisResult {
 
 AnalysisResult analyze(const std::vector<Sample>& samples, const AnalysisOptions& options);
 
+// One more single-axis gyro on the same table (issue 17, METHOD.md section 3.10): its rate on every row of
+// the samples (rates_dps[i] read with samples[i]), the azimuth of its sensitive axis on the table clockwise
+// from the samples' own gyro (body x, whose heading is the one reported), and its own noise model (none:
+// weighted by its dwells' scatter, never by options.noise, which is the x gyro's).
+struct TableGyro {
+    std::string name; // not x, y or z
+    double azimuth_deg = 0.0;
+    std::vector<double> rates_dps;
+    std::optional<NoiseModel> noise;
+};
+
+// The same with several gyros: the fit (method fit, and fit in All) fuses them with the samples' x (and y)
+// axes when options.axes is Auto; an explicit --axes keeps to those axes. The other methods use x alone.
+AnalysisResult analyze(const std::vector<Sample>& samples, const AnalysisOptions& options,
+                       const std::vector<TableGyro>& gyros);
+
 // True when the table turned at least one revolution (sum of |angle steps| >= 360 deg).
 bool isRotating(const std::vector<Sample>& samples);
 

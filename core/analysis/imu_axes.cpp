@@ -57,7 +57,8 @@ NoiseModel raisedToRun(const NoiseModel& given, const std::optional<NoiseModel>&
     return m;
 }
 
-HeadingEstimate fitAxes(const ImuChannels& imu, bool useX, bool useY, const AnalysisOptions& options) {
+HeadingEstimate fitAxes(const ImuChannels& imu, bool useX, bool useY, const AnalysisOptions& options,
+                        const std::vector<AxisInput>& tableGyros) {
     std::vector<AxisInput> axes;
     std::vector<std::string> notes;
     auto add = [&](const char* name, double azimuth, const std::vector<PositionMean>& means) {
@@ -76,6 +77,7 @@ HeadingEstimate fitAxes(const ImuChannels& imu, bool useX, bool useY, const Anal
         add("x", 0.0, imu.means.rate_x);
     if (useY)
         add("y", 90.0, imu.means.rate_y);
+    axes.insert(axes.end(), tableGyros.begin(), tableGyros.end());
     FitOptions fo;
     fo.latitude_deg = options.latitude_deg;
     fo.drift = options.drift;
@@ -89,8 +91,11 @@ HeadingEstimate fitAxes(const ImuChannels& imu, bool useX, bool useY, const Anal
             e.error += " (--axes x fits the x axis alone)";
         } else {
             const std::string why = e.error;
-            HeadingEstimate x = estimateAxesFit({axes.front()}, fo);
-            x.axis_estimates.clear();
+            std::vector<AxisInput> withoutY{axes.front()};
+            withoutY.insert(withoutY.end(), tableGyros.begin(), tableGyros.end());
+            HeadingEstimate x = estimateAxesFit(withoutY, fo);
+            if (withoutY.size() == 1)
+                x.axis_estimates.clear();
             x.diagnostics.push_back("the y axis is left out: " + why.substr(8));
             e = std::move(x);
         }

@@ -27,8 +27,9 @@ std::string resolveAxes(Axes asked, const ImuChannels& imu, bool& useX, bool& us
 NoiseModel raisedToRun(const NoiseModel& given, const std::optional<NoiseModel>& run, std::string* note);
 
 // The joint fit of the chosen axes, each with the given model checked against its own dwells (or, without
-// one, weighted by its own scatter).
-HeadingEstimate fitAxes(const ImuChannels& imu, bool useX, bool useY, const AnalysisOptions& options);
+// one, weighted by its own scatter), and the table gyros (table_gyros.h) after them.
+HeadingEstimate fitAxes(const ImuChannels& imu, bool useX, bool useY, const AnalysisOptions& options,
+                        const std::vector<northfinding::AxisInput>& tableGyros = {});
 
 // Levels every estimate for the tilt the accelerometers measure (options.level: applied or only reported)
 // and adds the vertical gyro's latitude check; nothing when the stream has neither.

@@ -23,3 +23,14 @@ northseek_add_qtest(tst_cli_axes SOURCES tst_cli_axes.cpp ../experiment/cli_run.
 target_include_directories(tst_cli_axes PRIVATE ${CMAKE_SOURCE_DIR})
 target_compile_definitions(tst_cli_axes PRIVATE NORTHSEEK_CLI_EXE="$<TARGET_FILE:northseek-cli>")
 add_dependencies(tst_cli_axes northseek-cli)
+# Issue 17 Build 4: several single-axis gyros on one table fused with their own noise models (closed forms,
+# a short Monte Carlo); the long Monte Carlo in the soak.
+northseek_add_qtest(tst_table_gyros SOURCES tst_table_gyros.cpp table_gyro_sim.h LIBS northseek_analysis northseek_noise)
+# The same through the built northseek-cli: simulate --gyro, analyze --gyro / the log's own gyro columns, and
+# plan --axes against simulate --imu runs.
+northseek_add_qtest(tst_cli_table_gyros SOURCES tst_cli_table_gyros.cpp ../experiment/cli_run.h LIBS Qt6::Core TIMEOUT 120)
+target_include_directories(tst_cli_table_gyros PRIVATE ${CMAKE_SOURCE_DIR})
+target_compile_definitions(tst_cli_table_gyros PRIVATE NORTHSEEK_CLI_EXE="$<TARGET_FILE:northseek-cli>")
+add_dependencies(tst_cli_table_gyros northseek-cli)
+northseek_add_qtest(tst_table_gyros_soak SOURCES tst_table_gyros_soak.cpp table_gyro_sim.h LIBS northseek_analysis northseek_noise
+                    LABELS soak TIMEOUT 900)

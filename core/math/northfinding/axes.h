@@ -23,6 +23,12 @@ struct ChannelMeans {
 };
 ChannelMeans channelMeans(const std::vector<Sample>& samples, const DwellOptions& options = {});
 
+// The dwell means of one more rate column, values[i] read with samples[i] (several single-axis gyros on one
+// table, issue 17: each gyro's column beside the samples' rate), over the same dwells; the same rule for
+// non-finite values. values.size() must equal samples.size().
+std::vector<PositionMean> columnMeans(const std::vector<Sample>& samples, const std::vector<double>& values,
+                                      const DwellOptions& options = {});
+
 // One horizontal sensing axis: its body-frame azimuth, its dwell means, and its own noise model (GLS with
 // that model's covariance of the dwell means; none: its dwells' scatter and a fitted flicker level, as
 // estimateFit does).

@@ -68,4 +68,32 @@ ChannelMeans channelMeans(const std::vector<Sample>& samples, const DwellOptions
     return out;
 }
 
+std::vector<PositionMean> columnMeans(const std::vector<Sample>& samples, const std::vector<double>& values,
+                                      const DwellOptions& options) {
+    std::vector<PositionMean> out;
+    if (values.size() != samples.size())
+        return out;
+    DwellTracker tracker(dwellRuleFor(samples), options);
+    auto keep = [&](const std::optional<DwellSpan>& span) {
+        if (!span || span->samples < 2)
+            return;
+        Accumulator acc;
+        for (std::size_t i = span->first; i <= span->last; ++i)
+            acc.add(values[i]);
+        if (acc.n < 2)
+            return;
+        PositionMean pm = dwellMean(samples, *span);
+        pm.mean_rate_dps = acc.mean;
+        const double n = static_cast<double>(acc.n);
+        pm.sem_dps = std::sqrt(acc.m2 / (n - 1.0) / n);
+        pm.samples = acc.n;
+        pm.residual_dps = 0.0;
+        out.push_back(pm);
+    };
+    for (const Sample& s : samples)
+        keep(tracker.push(s));
+    keep(tracker.finish());
+    return out;
+}
+
 } // namespace northseek::northfinding
