@@ -3,14 +3,17 @@
 #include "core/numeric_locale.h"
 #include "core/version.h"
 #include "widgets/i18n/language.h"
+#include "widgets/plots/plot_widget.h"
 #include "widgets/theme/theme.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QElapsedTimer>
 #include <QIcon>
 #include <QSettings>
 #include <QTimer>
 #include <cstdio>
+#include <sys/resource.h>
 
 namespace {
 
@@ -30,9 +33,45 @@ bool haveDisplay() {
            !qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM");
 }
 
+double peakResidentMb() {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return static_cast<double>(u.ru_maxrss) / 1024.0; // Linux: kB
+}
+
+// --open with --print-timings / --quit-when-drawn (issue 20: "opens the session and draws it within 15 s"):
+// once the replay has streamed the whole record through the views and finished, every plot is replotted and
+// the window rendered once, as the screen would show it; then the phases go to stderr, seconds since start.
+void whenSessionDrawn(MainWindow& window, const QElapsedTimer& clock, double openedAtS, double readS,
+                      bool print, bool quit, const QString& path) {
+    QObject::connect(
+        &window, &MainWindow::runFinished, &window,
+        [&window, &clock, openedAtS, readS, print, quit, path] {
+            const double streamedS = static_cast<double>(clock.nsecsElapsed()) / 1e9;
+            QTimer::singleShot(0, &window, [&window, &clock, openedAtS, readS, streamedS, print, quit, path] {
+                for (auto* plot : window.findChildren<northseek::widgets::PlotWidget*>())
+                    plot->replotNow();
+                (void)window.grab();
+                const double drawnS = static_cast<double>(clock.nsecsElapsed()) / 1e9;
+                if (print)
+                    std::fprintf(
+                        stderr,
+                        "northseek: opened %s, drawn %.2f s after start (window %.2f s, read %.2f s, "
+                        "replayed and analysed %.2f s, drawn %.2f s), peak %.0f MB resident\n",
+                        qPrintable(path), drawnS, openedAtS, readS - openedAtS, streamedS - readS,
+                        drawnS - streamedS, peakResidentMb());
+                if (quit)
+                    QApplication::exit(0);
+            });
+        },
+        Qt::SingleShotConnection);
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
+    QElapsedTimer sinceStart;
+    sinceStart.start();
     QCommandLineParser parser;
     parser.setApplicationDescription(
         QStringLiteral("NorthSeek: find true north with a MEMS gyroscope on a motorized turntable."));
@@ -65,8 +104,15 @@ int main(int argc, char** argv) {
         QStringLiteral("CODE"));
     const QCommandLineOption themeOpt(QStringLiteral("theme"), QStringLiteral("system, light or dark."),
                                       QStringLiteral("NAME"));
+    const QCommandLineOption timingsOpt(
+        QStringLiteral("print-timings"),
+        QStringLiteral("With --open: print on stderr when the whole session was drawn, how long reading, "
+                       "replaying and drawing it took, and the peak memory."));
+    const QCommandLineOption quitDrawnOpt(
+        QStringLiteral("quit-when-drawn"),
+        QStringLiteral("With --open: quit once the whole session is drawn."));
     parser.addOptions({versionOpt, simulateOpt, accelOpt, planOpt, autostartOpt, openOpt, shotOpt,
-                       shotAfterOpt, quitAfterShotOpt, langOpt, themeOpt});
+                       shotAfterOpt, quitAfterShotOpt, langOpt, themeOpt, timingsOpt, quitDrawnOpt});
     if (wantsOnlyText(argc, argv)) {
         QCoreApplication textOnly(argc, argv);
         parser.process(textOnly); // --help prints and exits here
@@ -141,11 +187,16 @@ int main(int argc, char** argv) {
     }
     if (parser.isSet(openOpt)) {
         QString error;
+        const double openedAtS = static_cast<double>(sinceStart.nsecsElapsed()) / 1e9;
         if (!window.openSession(parser.value(openOpt), &error)) {
             std::fprintf(stderr, "northseek: --open %s: %s\n", qPrintable(parser.value(openOpt)),
                          qPrintable(error));
             return 3;
         }
+        if (parser.isSet(timingsOpt) || parser.isSet(quitDrawnOpt))
+            whenSessionDrawn(window, sinceStart, openedAtS,
+                             static_cast<double>(sinceStart.nsecsElapsed()) / 1e9, parser.isSet(timingsOpt),
+                             parser.isSet(quitDrawnOpt), parser.value(openOpt));
     } else if (parser.isSet(autostartOpt)) {
         QTimer::singleShot(0, &window, [&window] {
             QString error;

@@ -38,6 +38,26 @@ struct LiveView::Streaming {
     allan::StreamingAllan engine;
 };
 
+namespace {
+
+// A replayed static run's Allan curve: every sample but a move's, on the grid the streaming engine would
+// have used (sized for the planned record), by the batch engine on all cores.
+allan::AllanCurve staticReplayAllan(const recording::SampleColumns& all, double tau0, double plannedS) {
+    const double expected = std::max(plannedS / tau0, 1000.0);
+    const std::vector<long> grid =
+        allan::octaveGrid(allan::maxClusterSize(allan::Deviation::OADEV, static_cast<std::size_t>(expected)));
+    if (!all.phaseColumn().anyRun([](Phase p) { return p == Phase::Move; }))
+        return allan::allanDeviation(all.rates(), tau0, grid); // the rate column itself, no copy
+    std::vector<double> rates;
+    rates.reserve(all.size());
+    for (std::size_t i = 0; i < all.size(); ++i)
+        if (all.phaseColumn().at(i) != Phase::Move)
+            rates.push_back(all.rate(i));
+    return allan::allanDeviation(rates, tau0, grid);
+}
+
+} // namespace
+
 LiveView::LiveView(QObject* parent)
     : QObject(parent), filter_(std::make_unique<Filter>()), dwells_(std::make_unique<Dwells>()) {
     allanClock_.start();
@@ -138,6 +158,10 @@ void LiveView::addSamples(const QVector<Sample>& batch) {
     filteredY_.assign(hasY ? filtered_.size() : 0, kNaN);
     filteredZ_.assign(hasZ ? filtered_.size() : 0, kNaN);
     std::vector<double> fresh; // static plan: this batch's rates for the streaming Allan engine
+    // A replay holds the whole record already: its static curve is computed once at the end, on all cores
+    // over the record (staticReplayAllan: the batch engine, the numbers the streaming engine would reach),
+    // instead of pushing hours of samples through the streaming engine on the GUI thread (issue 20).
+    const bool streamAllan = staticPlan_ && !qobject_cast<const experiment::Replay*>(source_.data());
     for (int i = 0; i < batch.size(); ++i) {
         const Sample& x = batch[i];
         // The paper's filter smooths within one position: it restarts when the table arrives at a new one (a
@@ -164,7 +188,7 @@ void LiveView::addSamples(const QVector<Sample>& batch) {
 
         if (staticPlan_) {
             // A static run is one long dwell: every sample but a move's goes into the curve.
-            if (!moving)
+            if (!moving && streamAllan)
                 fresh.push_back(x.rate_dps);
         } else {
             // The sample that closes a dwell is not part of it; it may open the next one.
@@ -323,6 +347,9 @@ void LiveView::finish(stream::RunState state, const QString& message) {
     // only makes sure the last samples are drawn), fitted whatever its length.
     if (streaming_)
         publishAllan(streaming_->engine.curve(), true);
+    else if (const auto* r = qobject_cast<const experiment::Replay*>(source_.data());
+             r && staticPlan_ && tau0_ > 0.0)
+        publishAllan(staticReplayAllan(r->samples(), tau0_, plannedDurationS_), true);
     finished_ = true;
     const QString name = stream::runStateName(state);
     state_ = state == stream::RunState::Done && replay_ ? QStringLiteral("done (replay)") : name;
