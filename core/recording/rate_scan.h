@@ -29,6 +29,7 @@ public:
                 usable_ = false;
         }
         usable_ = usable_ && rateField_ >= 0;
+        leading_ = usable_ && timeField_ == 0 && rateField_ == 1;
     }
     bool usable() const { return usable_; }
 
@@ -39,6 +40,24 @@ public:
         // A comment line, or one a trim would make a comment or blank line, is RowParser's to judge.
         if (*p == '#' || *p == ' ' || *p == '\t')
             return nullptr;
+        if (leading_) { // the recorder's layout: t_s, the rate, then only fields stepped over
+            const char* q = number(p, e, t);
+            if (!q || q == e || *q != ',')
+                return nullptr;
+            q = number(q + 1, e, rate);
+            if (!q || (q < e && *q != ',' && *q != '\n'))
+                return nullptr;
+            // One loop to the line end that counts the commas: no branch per field.
+            int commas = 0;
+            for (; q < e && *q != '\n'; ++q) {
+                if (*q == '\r')
+                    return nullptr;
+                commas += *q == ',';
+            }
+            if (commas != fields_ - 2)
+                return nullptr;
+            return q == e ? e : q + 1;
+        }
         for (int f = 0;; ++f) {
             const bool last = f + 1 == fields_;
             if (f == timeField_ || f == rateField_) {
@@ -84,6 +103,7 @@ private:
     int fields_ = 0;
     int timeField_ = -1, rateField_ = -1;
     bool usable_ = true;
+    bool leading_ = false; // t_s first, the rate second
 };
 
 } // namespace northseek::recording::detail

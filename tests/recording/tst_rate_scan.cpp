@@ -184,6 +184,16 @@ private slots:
                     QByteArray::number(i * 0.5) + ',' + (i == 3 ? QByteArray(r) : QByteArray("0.25")) + '\n';
             sameAsFullRead(csv, r);
         }
+        // The recorder's own layout (t_s, the rate, then four fields the ratesOnly read steps over).
+        const char* recorderRows[] = {
+            "1.5,4,,25,dwell,0",  "1.5,4,,25,dwell",     "1.5,4,,25,dwell,0,", "1.5,4x,,25,dwell,0",
+            "1.5,4 ,,25,dwell,0", "1.5,4,,25,dwell,0\r", "1.5,,,25,dwell,0",   "1.5,4",
+            "1.5,4e0,,25,dwell,0"};
+        for (const char* row : recorderRows)
+            sameAsFullRead(QByteArray("t_s,rate_dps,table_deg,temp_c,phase,position\n0,1,,25,dwell,0\n"
+                                      "0.5,2,,25,dwell,0\n1,3,,25,dwell,0\n") +
+                               row + "\n2,5,,25,dwell,0\n",
+                           row);
         // Wrong field counts, an ignored column that holds text, the rate in front, comments and blank lines.
         sameAsFullRead("t_s,rate_dps\n0,1\n0.5,2,3\n1,3\n1.5,4\n", "a field too many");
         sameAsFullRead("t_s,rate_dps,x\n0,1,a\n0.5,2\n1,3,b\n1.5,4,c\n", "a field too few");
