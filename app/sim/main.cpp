@@ -59,6 +59,11 @@ int main(int argc, char** argv) {
     const QCommandLineOption gyroOpt(QStringLiteral("gyro-protocol"),
                                      QStringLiteral("gyr (default), vectornav or xsens."),
                                      QStringLiteral("P"), QStringLiteral("gyr"));
+    const QCommandLineOption gyroAxesOpt(
+        QStringLiteral("gyro-axes"),
+        QStringLiteral("$GYR: 1 (default, the one-axis line) or 3 (the three-axis line: x, y and z of the "
+                       "sensor's three-axis model, its imu keys)."),
+        QStringLiteral("N"), QStringLiteral("1"));
     const QCommandLineOption headingOpt(
         QStringLiteral("heading"),
         QStringLiteral("True heading of the sensitive axis at table 0 (deg, default 0)."),
@@ -95,8 +100,9 @@ int main(int argc, char** argv) {
         QStringLiteral("Stop after S simulated seconds (default: run until a signal)."), QStringLiteral("S"));
     const QCommandLineOption verboseOpt({QStringLiteral("v"), QStringLiteral("verbose")},
                                         QStringLiteral("Log received commands and port events to stderr."));
-    for (const auto* opt : {&versionOpt, &tableOpt, &aptStageOpt, &gyroOpt, &headingOpt, &latOpt, &sensorOpt,
-                            &seedOpt, &accelOpt, &rateOpt, &linkOpt, &faultOpt, &durationOpt, &verboseOpt})
+    for (const auto* opt :
+         {&versionOpt, &tableOpt, &aptStageOpt, &gyroOpt, &gyroAxesOpt, &headingOpt, &latOpt, &sensorOpt,
+          &seedOpt, &accelOpt, &rateOpt, &linkOpt, &faultOpt, &durationOpt, &verboseOpt})
         parser.addOption(*opt);
     if (!parser.parse(QCoreApplication::arguments()))
         return usage(parser.errorText());
@@ -115,6 +121,12 @@ int main(int argc, char** argv) {
     o.turntableProtocol = parser.value(tableOpt);
     o.apt.stage = parser.value(aptStageOpt);
     o.gyroProtocol = parser.value(gyroOpt);
+    {
+        bool axesOk = false;
+        o.gyrAxes = parser.value(gyroAxesOpt).toInt(&axesOk);
+        if (!axesOk || (o.gyrAxes != 1 && o.gyrAxes != 3))
+            return usage(QStringLiteral("--gyro-axes needs 1 or 3"));
+    }
     if (!toDouble(parser.value(headingOpt), &o.heading_deg))
         return usage(QStringLiteral("--heading needs a number of degrees"));
     if (!toDouble(parser.value(latOpt), &o.latitude_deg))
@@ -154,6 +166,7 @@ int main(int argc, char** argv) {
                      {QStringLiteral("gyro"), bench.gyroPath()},
                      {QStringLiteral("turntable_protocol"), o.turntableProtocol},
                      {QStringLiteral("gyro_protocol"), o.gyroProtocol},
+                     {QStringLiteral("gyro_axes"), o.gyroProtocol == QLatin1String("gyr") ? o.gyrAxes : 3},
                      {QStringLiteral("heading_deg"), o.heading_deg},
                      {QStringLiteral("latitude_deg"), o.latitude_deg},
                      {QStringLiteral("sensor"), QString::fromStdString(o.sensor.name)},

@@ -32,15 +32,30 @@ QByteArray signedFixed(double v, int width, int decimals) {
 
 // ---- $GYR ----
 
-QByteArray GyrEmulator::formatLine(double t_s, double rate_dps, double temp_c, int status) {
+namespace {
+
+// "$GYR,<t_us>,<rates...>,<temp_C>,<status>*CS\r\n": rates with 6 decimals, temperature with 2.
+QByteArray gyrLine(double t_s, const double* rates, int n, double temp_c, int status) {
     // t_us is an unsigned 32-bit microsecond counter that wraps (PROTOCOLS.md).
     const auto us =
         static_cast<std::uint32_t>(static_cast<std::uint64_t>(std::llround(t_s * 1e6)) & 0xFFFFFFFFull);
-    const QByteArray body =
-        "GYR," + QByteArray::number(us) + "," + QByteArray::fromStdString(codecs::formatFixed(rate_dps, 6)) +
+    QByteArray body = "GYR," + QByteArray::number(us);
+    for (int i = 0; i < n; ++i)
+        body += "," + QByteArray::fromStdString(codecs::formatFixed(rates[i], 6));
+    body +=
         "," + QByteArray::fromStdString(codecs::formatFixed(temp_c, 2)) + "," + QByteArray::number(status);
     return "$" + body + "*" + QByteArray::fromStdString(codecs::hex(codecs::xor8(body.toStdString()), 2)) +
            "\r\n";
+}
+
+} // namespace
+
+QByteArray GyrEmulator::formatLine(double t_s, double rate_dps, double temp_c, int status) {
+    return gyrLine(t_s, &rate_dps, 1, temp_c, status);
+}
+
+QByteArray GyrEmulator::formatLine3(double t_s, const double (&rate_dps)[3], double temp_c, int status) {
+    return gyrLine(t_s, rate_dps, 3, temp_c, status);
 }
 
 QByteArray GyrEmulator::receive(const QByteArray& bytes) {
@@ -58,6 +73,8 @@ QByteArray GyrEmulator::receive(const QByteArray& bytes) {
 }
 
 QByteArray GyrEmulator::sampleLine(const GyroSampleContext& s) {
+    if (axes_ == 3)
+        return formatLine3(s.t_s, {s.rate_x_dps, s.rate_y_dps, s.rate_z_dps}, s.temperature_c);
     return formatLine(s.t_s, s.rate_x_dps, s.temperature_c);
 }
 

@@ -32,19 +32,23 @@ public:
     std::function<void(const QString&)> log;
 };
 
-// `$GYR,<t_us>,<rate_dps>,<temp_C>,<status>*CS\r\n` at a fixed rate; the bridge has no commands (input
-// ignored).
+// `$GYR,<t_us>,<rate_dps>,<temp_C>,<status>*CS\r\n` at a fixed rate, or with axes 3 the three-axis form
+// `$GYR,<t_us>,<rx_dps>,<ry_dps>,<rz_dps>,<temp_C>,<status>*CS\r\n` (PROTOCOLS.md: a bridge reading a
+// three-axis part); the bridge has no commands (input ignored).
 class GyrEmulator final : public GyroEmulator {
 public:
-    explicit GyrEmulator(double rateHz) : rate_(rateHz) {}
+    explicit GyrEmulator(double rateHz, int axes = 1) : rate_(rateHz), axes_(axes == 3 ? 3 : 1) {}
+    int axes() const { return axes_; }
     QByteArray receive(const QByteArray& bytes) override;
     double outputRateHz() const override { return rate_; }
     void setOutputRateHz(double hz) override { rate_ = hz; }
     QByteArray sampleLine(const GyroSampleContext& s) override;
     static QByteArray formatLine(double t_s, double rate_dps, double temp_c, int status = 0);
+    static QByteArray formatLine3(double t_s, const double (&rate_dps)[3], double temp_c, int status = 0);
 
 private:
     double rate_;
+    int axes_;
     QByteArray pending_;
 };
 

@@ -530,6 +530,11 @@ bool SimulatedBench::start(QString* error) {
         o.gyroProtocol != QLatin1String("xsens"))
         return fail(
             QStringLiteral("unknown gyro protocol '%1' (gyr, vectornav or xsens)").arg(o.gyroProtocol));
+    if (o.gyrAxes != 1 && o.gyrAxes != 3)
+        return fail(QStringLiteral("gyro-axes must be 1 or 3 (the $GYR one- and three-axis forms)"));
+    if (o.gyrAxes == 3 && o.gyroProtocol != QLatin1String("gyr"))
+        return fail(QStringLiteral("gyro-axes 3 is the $GYR three-axis form (vectornav and xsens always send "
+                                   "every axis)"));
     if (!std::isfinite(o.heading_deg))
         return fail(QStringLiteral("heading must be a finite number of degrees"));
     if (!std::isfinite(o.latitude_deg) || std::fabs(o.latitude_deg) > 90.0)
@@ -582,7 +587,7 @@ bool SimulatedBench::start(QString* error) {
         d->tableEmu = std::make_unique<AptEmulator>(d->table.get(), o.apt);
     d->tableEmu->setRejectMoves(plan->turntableRejectFraction, rejectSeed);
     if (o.gyroProtocol == QLatin1String("gyr"))
-        d->gyroEmu = std::make_unique<GyrEmulator>(spec.rate_hz);
+        d->gyroEmu = std::make_unique<GyrEmulator>(spec.rate_hz, o.gyrAxes);
     else if (o.gyroProtocol == QLatin1String("xsens"))
         d->gyroEmu = std::make_unique<XsensEmulator>();
     else

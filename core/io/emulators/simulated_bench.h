@@ -43,6 +43,7 @@ public:
         quint64 seed = 1;
         double accel = 1.0;     // simulated seconds per wall-clock second (> 0)
         double rateHz = 0.0;    // $GYR output rate; 0: the sensor's rate_hz (VectorNav: 40 Hz, register 7)
+        int gyrAxes = 1;        // $GYR form: 1 axis, or 3 (x, y, z of the bench's three-axis model)
         QString linkDir;        // non-empty: keep symlinks linkDir/turntable and linkDir/gyro
         QStringList faults;     // fault specs (fault_spec.h)
         bool verbose = false;   // log received lines and port events to stderr
