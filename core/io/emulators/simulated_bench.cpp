@@ -335,11 +335,10 @@ struct SimulatedBench::Impl {
         const double tableDeg = table->true_position_deg();
         const double tableRate = table->velocity_dps();
         const noise::ImuReading imu = gyro->at(t, tableDeg, tableRate);
-        const double rate = imu.rate_dps[0];
         const noise::GyroTruth& truth = gyro->lastTruth();
         GyroSampleContext c;
         c.t_s = t;
-        c.rate_x_dps = rate;
+        c.rate_x_dps = imu.rate_dps[0];
         c.rate_y_dps = imu.rate_dps[1];
         c.rate_z_dps = imu.rate_dps[2];
         for (int i = 0; i < 3; ++i)
@@ -357,7 +356,7 @@ struct SimulatedBench::Impl {
         if (o.onSample) {
             BenchSample s;
             s.t_s = t;
-            s.rate_dps = rate;
+            s.rate_dps = c.rate_x_dps;
             s.temperature_c = truth.temperature_c;
             s.table_true_deg = tableDeg;
             s.table_rate_dps = tableRate;
@@ -530,11 +529,8 @@ bool SimulatedBench::start(QString* error) {
         o.gyroProtocol != QLatin1String("xsens"))
         return fail(
             QStringLiteral("unknown gyro protocol '%1' (gyr, vectornav or xsens)").arg(o.gyroProtocol));
-    if (o.gyrAxes != 1 && o.gyrAxes != 3)
-        return fail(QStringLiteral("gyro-axes must be 1 or 3 (the $GYR one- and three-axis forms)"));
-    if (o.gyrAxes == 3 && o.gyroProtocol != QLatin1String("gyr"))
-        return fail(QStringLiteral("gyro-axes 3 is the $GYR three-axis form (vectornav and xsens always send "
-                                   "every axis)"));
+    if (o.gyrAxes != 1 && !(o.gyrAxes == 3 && o.gyroProtocol == QLatin1String("gyr")))
+        return fail(QStringLiteral("gyro-axes must be 1, or 3 with gyr (the $GYR three-axis line)"));
     if (!std::isfinite(o.heading_deg))
         return fail(QStringLiteral("heading must be a finite number of degrees"));
     if (!std::isfinite(o.latitude_deg) || std::fabs(o.latitude_deg) > 90.0)
