@@ -4,8 +4,71 @@
 // (exponents, longer mantissas) std::from_chars, so every value is the correctly rounded double, the one
 // std::from_chars gives for the same text.
 #include <cstdint>
+#include <cstring>
+#include <initializer_list>
 
 namespace northseek::recording::detail {
+
+// mant / 10^k, correctly rounded, for a mantissa beyond Clinger's 2^53 (17 to 19 digits, as
+// "25199.992000000002" of a recorder's t_s) and k <= 22; false when it cannot tell (the caller asks
+// std::from_chars). The quotient in double arithmetic (two roundings) is within about one ulp of the exact
+// value; of it and its two neighbours, the correctly rounded value is the c = M 2^E whose rounding interval,
+// ((2M - 1) 2^(E-1), (2M + 1) 2^(E-1)), holds mant / 10^k: tested exactly in 128-bit integers as (2M - 1)
+// 10^k < mant 2^(1-E) < (2M + 1) 10^k (all below 2^54 10^22 < 2^128). A tie, a power of two (whose lower
+// interval is narrower) or an out-of-range shift is left to std::from_chars.
+inline bool roundedQuotient(std::uint64_t mant, int k, double& out) {
+#if defined(__SIZEOF_INT128__)
+    __extension__ typedef unsigned __int128 Wide;
+    static constexpr double pow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+                                       1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+    static constexpr std::uint64_t tens[] = {1ULL,
+                                             10ULL,
+                                             100ULL,
+                                             1000ULL,
+                                             10000ULL,
+                                             100000ULL,
+                                             1000000ULL,
+                                             10000000ULL,
+                                             100000000ULL,
+                                             1000000000ULL,
+                                             10000000000ULL,
+                                             100000000000ULL,
+                                             1000000000000ULL,
+                                             10000000000000ULL,
+                                             100000000000000ULL,
+                                             1000000000000000ULL,
+                                             10000000000000000ULL,
+                                             100000000000000000ULL,
+                                             1000000000000000000ULL,
+                                             10000000000000000000ULL};
+    const Wide scale = k <= 19 ? Wide(tens[k]) : Wide(tens[19]) * tens[k - 19]; // 10^k exactly
+    const double guess = static_cast<double>(mant) / pow10[k];
+    std::uint64_t guessBits = 0;
+    std::memcpy(&guessBits, &guess, sizeof guess);
+    for (std::uint64_t b : {guessBits, guessBits - 1, guessBits + 1}) {
+        const int biased = static_cast<int>((b >> 52) & 0x7FF);
+        const std::uint64_t m = (b & ((std::uint64_t(1) << 52) - 1)) | (std::uint64_t(1) << 52);
+        const int shift = 1 - (biased - 1075); // c = m 2^(biased - 1075)
+        if (biased == 0 || biased == 0x7FF || m == (std::uint64_t(1) << 52) || shift < 0 ||
+            shift >= 64 + __builtin_clzll(mant))
+            return false;
+        const Wide v = static_cast<Wide>(mant) << shift;
+        const Wide lo = static_cast<Wide>(2 * m - 1) * scale, hi = static_cast<Wide>(2 * m + 1) * scale;
+        if (v == lo || v == hi)
+            return false;
+        if (lo < v && v < hi) {
+            std::memcpy(&out, &b, sizeof out);
+            return true;
+        }
+    }
+    return false;
+#else
+    (void)mant;
+    (void)k;
+    (void)out;
+    return false;
+#endif
+}
 
 // Clinger's fast path (W. D. Clinger, "How to read floating point numbers accurately", PLDI 1990):
 // [+-]digits[.digits] is mantissa / 10^k; when the mantissa is at most 2^53 and k at most 22 both are exact
@@ -47,9 +110,13 @@ inline const char* fastDecimal(const char* p, const char* e, double& out) {
     } else if (!intDigits) {
         return nullptr;
     }
-    if (digits > 19 || mant > exactMantissa || frac > 22 || (p < e && (*p == 'e' || *p == 'E')))
+    if (digits > 19 || frac > 22 || (p < e && (*p == 'e' || *p == 'E')))
         return nullptr;
-    const double v = static_cast<double>(mant) / pow10[frac];
+    double v = 0.0;
+    if (mant <= exactMantissa)
+        v = static_cast<double>(mant) / pow10[frac];
+    else if (!roundedQuotient(mant, frac, v))
+        return nullptr;
     out = neg ? -v : v;
     return p;
 }

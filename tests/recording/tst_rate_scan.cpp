@@ -66,14 +66,15 @@ class TestRateScan : public QObject {
     }
 
 private slots:
-    // Clinger's fast path claims the correctly rounded value whenever it applies (mantissa <= 2^53, at most
-    // 22 decimals): checked against std::from_chars (correctly rounded by the standard) on a million random
-    // decimals of 1 to 19 significant digits, the long ones the path must refuse rather than misread.
+    // The fast path claims the correctly rounded value whenever it answers (Clinger's up to a 2^53 mantissa,
+    // the checked quotient up to 19 digits, at most 22 decimals): checked against std::from_chars (correctly
+    // rounded by the standard) on a million random decimals of 1 to 20 significant digits, the 20-digit ones
+    // refused rather than misread.
     void fastDecimalIsCorrectlyRounded() {
         std::mt19937_64 rng(20);
         int taken = 0, refused = 0;
         for (int k = 0; k < 1000000; ++k) {
-            const int digits = 1 + static_cast<int>(rng() % 19);
+            const int digits = 1 + static_cast<int>(rng() % 20);
             std::string s = (rng() & 1) ? "-" : "";
             std::string d;
             for (int i = 0; i < digits; ++i)
@@ -95,15 +96,15 @@ private slots:
             if (bits(fast) != bits(exact))
                 QFAIL(qPrintable(QString::fromStdString("fast path misread " + s)));
         }
-        QVERIFY(taken > 800000); // the path is the common case, not a rarity
-        QVERIFY(refused > 10000);
-        // The edges: 2^53 itself is exact, 2^53 + 1 is not (refused), and a 20-digit mantissa that wraps a
-        // 64-bit sum to 0 is refused, not read as 0.
+        QVERIFY(taken > 900000);  // up to 19 digits: all but the rare ties and powers of two
+        QVERIFY(refused > 40000); // the 20-digit ones
+        // The edges: 2^53 itself is Clinger's, 2^53 + 1 (halfway between two doubles) is refused, and a
+        // 20-digit mantissa that wraps a 64-bit sum to 0 is refused, not read as 0.
         double v = 0.0;
         const std::string top = "9007199254740992", over = "9007199254740993", wrap = "18446744073709551616";
         QVERIFY(detail::fastDecimal(top.data(), top.data() + top.size(), v));
         QCOMPARE(v, 9007199254740992.0);
-        QVERIFY(!detail::fastDecimal(over.data(), over.data() + over.size(), v));
+        QVERIFY(!detail::fastDecimal(over.data(), over.data() + over.size(), v)); // a tie: from_chars decides
         QVERIFY(!detail::fastDecimal(wrap.data(), wrap.data() + wrap.size(), v));
         const std::string zeros = "0000000000000000000000012.5"; // leading zeros are not significant
         QVERIFY(detail::fastDecimal(zeros.data(), zeros.data() + zeros.size(), v));
