@@ -1587,6 +1587,37 @@ Nordsuche mit einem MEMS-Gyroskop auf einem Drehtisch.</translation>
     </message>
 </context>
 <context>
+    <name>northseek::widgets::BubbleLevel</name>
+    <message>
+        <source>Tilt: %1</source>
+        <translation>Neigung: %1</translation>
+    </message>
+    <message>
+        <source>Tilt %1</source>
+        <translation>Neigung %1</translation>
+    </message>
+    <message>
+        <source>no direction (the tilt is within its noise)</source>
+        <translation>keine Richtung (die Neigung liegt im Rauschen)</translation>
+    </message>
+    <message>
+        <source>toward %1</source>
+        <translation>Richtung %1</translation>
+    </message>
+    <message>
+        <source>Levelled: heading moved %1°</source>
+        <translation>Horizontiert: Kurs um %1° verschoben</translation>
+    </message>
+    <message>
+        <source>Not levelled: levelling would move the heading %1°</source>
+        <translation>Nicht horizontiert: Horizontieren würde den Kurs um %1° verschieben</translation>
+    </message>
+    <message>
+        <source>Tilt of the table axis from the accelerometers. North (the red notch) is up; the bubble sits toward the azimuth the axis&apos; top end leans to, %1° at the rim.</source>
+        <translation>Neigung der Drehtischachse aus den Beschleunigungsmessern. Norden (die rote Kerbe) ist oben; die Blase liegt in Richtung des Azimuts, zu dem sich das obere Ende der Achse neigt, %1° am Rand.</translation>
+    </message>
+</context>
+<context>
     <name>northseek::widgets::CompassDial</name>
     <message>
         <source>Heading %1°</source>
@@ -2531,6 +2562,18 @@ Nordsuche mit einem MEMS-Gyroskop auf einem Drehtisch.</translation>
         <source>Latitude: %1° N</source>
         <translation>Breite: %1° N</translation>
     </message>
+    <message>
+        <source>Assumes %1 horizontal gyro axes fused (x and y).</source>
+        <translation>Annahme: %1 horizontale Gyro-Achsen fusioniert (x und y).</translation>
+    </message>
+    <message>
+        <source>Assumes the x axis alone: this plan&apos;s estimator uses one of the %1 horizontal gyro axes.</source>
+        <translation>Annahme: nur die x-Achse; der Schätzer dieses Plans nutzt eine der %1 horizontalen Gyro-Achsen.</translation>
+    </message>
+    <message>
+        <source>Assumes one gyro axis.</source>
+        <translation>Annahme: eine Gyro-Achse.</translation>
+    </message>
 </context>
 <context>
     <name>northseek::widgets::PlanText</name>
@@ -2711,6 +2754,22 @@ Nordsuche mit einem MEMS-Gyroskop auf einem Drehtisch.</translation>
         <source>Resid. (%1)</source>
         <translation>Resid. (%1)</translation>
     </message>
+    <message>
+        <source>x: mean ± 95 %</source>
+        <translation>x: Positionsmittel ± 95 %</translation>
+    </message>
+    <message>
+        <source>x: fitted sinusoid</source>
+        <translation>x: angepasste Sinuskurve</translation>
+    </message>
+    <message>
+        <source>y: mean ± 95 %</source>
+        <translation>y: Positionsmittel ± 95 %</translation>
+    </message>
+    <message>
+        <source>y: fitted sinusoid</source>
+        <translation>y: angepasste Sinuskurve</translation>
+    </message>
 </context>
 <context>
     <name>northseek::widgets::RateTimePlot</name>
@@ -2769,6 +2828,18 @@ Nordsuche mit einem MEMS-Gyroskop auf einem Drehtisch.</translation>
     <message>
         <source>Dwell</source>
         <translation>Messung</translation>
+    </message>
+    <message>
+        <source>x gyro (%1)</source>
+        <translation>x-Gyro (%1)</translation>
+    </message>
+    <message>
+        <source>y gyro (%1)</source>
+        <translation>y-Gyro (%1)</translation>
+    </message>
+    <message>
+        <source>z gyro (%1)</source>
+        <translation>z-Gyro (%1)</translation>
     </message>
 </context>
 <context>

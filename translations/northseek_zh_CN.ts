@@ -1587,6 +1587,37 @@ North finding with a MEMS gyroscope on a turntable.</source>
     </message>
 </context>
 <context>
+    <name>northseek::widgets::BubbleLevel</name>
+    <message>
+        <source>Tilt: %1</source>
+        <translation>倾斜：%1</translation>
+    </message>
+    <message>
+        <source>Tilt %1</source>
+        <translation>倾斜 %1</translation>
+    </message>
+    <message>
+        <source>no direction (the tilt is within its noise)</source>
+        <translation>无方向（倾斜在噪声范围内）</translation>
+    </message>
+    <message>
+        <source>toward %1</source>
+        <translation>朝向 %1</translation>
+    </message>
+    <message>
+        <source>Levelled: heading moved %1°</source>
+        <translation>已调平：航向修正 %1°</translation>
+    </message>
+    <message>
+        <source>Not levelled: levelling would move the heading %1°</source>
+        <translation>未调平：调平将使航向改变 %1°</translation>
+    </message>
+    <message>
+        <source>Tilt of the table axis from the accelerometers. North (the red notch) is up; the bubble sits toward the azimuth the axis&apos; top end leans to, %1° at the rim.</source>
+        <translation>由加速度计测得的转台轴倾斜。北（红色刻痕）朝上；气泡偏向轴顶端倾斜的方位，边缘处为 %1°。</translation>
+    </message>
+</context>
+<context>
     <name>northseek::widgets::CompassDial</name>
     <message>
         <source>Heading %1°</source>
@@ -2531,6 +2562,18 @@ North finding with a MEMS gyroscope on a turntable.</source>
         <source>Latitude: %1° N</source>
         <translation>纬度：北纬 %1°</translation>
     </message>
+    <message>
+        <source>Assumes %1 horizontal gyro axes fused (x and y).</source>
+        <translation>假设融合 %1 个水平陀螺轴（x 和 y）。</translation>
+    </message>
+    <message>
+        <source>Assumes the x axis alone: this plan&apos;s estimator uses one of the %1 horizontal gyro axes.</source>
+        <translation>假设仅用 x 轴：此方案的估计器只使用 %1 个水平陀螺轴中的一个。</translation>
+    </message>
+    <message>
+        <source>Assumes one gyro axis.</source>
+        <translation>假设一个陀螺轴。</translation>
+    </message>
 </context>
 <context>
     <name>northseek::widgets::PlanText</name>
@@ -2711,6 +2754,22 @@ North finding with a MEMS gyroscope on a turntable.</source>
         <source>Resid. (%1)</source>
         <translation>残差（%1）</translation>
     </message>
+    <message>
+        <source>x: mean ± 95 %</source>
+        <translation>x：位置均值 ± 95 %</translation>
+    </message>
+    <message>
+        <source>x: fitted sinusoid</source>
+        <translation>x：拟合正弦曲线</translation>
+    </message>
+    <message>
+        <source>y: mean ± 95 %</source>
+        <translation>y：位置均值 ± 95 %</translation>
+    </message>
+    <message>
+        <source>y: fitted sinusoid</source>
+        <translation>y：拟合正弦曲线</translation>
+    </message>
 </context>
 <context>
     <name>northseek::widgets::RateTimePlot</name>
@@ -2769,6 +2828,18 @@ North finding with a MEMS gyroscope on a turntable.</source>
     <message>
         <source>Dwell</source>
         <translation>驻留</translation>
+    </message>
+    <message>
+        <source>x gyro (%1)</source>
+        <translation>x 陀螺 (%1)</translation>
+    </message>
+    <message>
+        <source>y gyro (%1)</source>
+        <translation>y 陀螺 (%1)</translation>
+    </message>
+    <message>
+        <source>z gyro (%1)</source>
+        <translation>z 陀螺 (%1)</translation>
     </message>
 </context>
 <context>

@@ -9,6 +9,7 @@ add_library(northseek_widgets STATIC
     plots/heading_convergence_plot.h plots/heading_convergence_plot.cpp
     plots/prediction_plot.h plots/prediction_plot.cpp
     compass/compass_dial.h compass/compass_dial.cpp
+    compass/bubble_level.h compass/bubble_level.cpp
     panels/device_panel.h panels/device_panel.cpp
     panels/plan_panel.h panels/plan_panel.cpp
     i18n/language.h i18n/language.cpp

@@ -3,6 +3,7 @@
 #include "app/gui/main_window.h"
 
 #include "core/live/live_view.h"
+#include "widgets/compass/bubble_level.h"
 #include "widgets/compass/compass_dial.h"
 #include "widgets/panels/device_panel.h"
 #include "widgets/panels/plan_panel.h"
@@ -125,7 +126,15 @@ void MainWindow::buildUi() {
     devicesDock_ = dock(this, tr("Devices"), QStringLiteral("devicesDock"), scrolled(devices_));
     planDock_ = dock(this, tr("Plan"), QStringLiteral("planDock"), scrolled(plan_));
     compass_ = new CompassDial(this);
-    compassDock_ = dock(this, tr("Heading"), QStringLiteral("compassDock"), compass_);
+    // The table tilt sits under the heading it corrects; it takes no room when there is none.
+    level_ = new BubbleLevel(this);
+    auto* heading = new QWidget(this);
+    auto* hl = new QVBoxLayout(heading);
+    hl->setContentsMargins(0, 0, 0, 0);
+    hl->setSpacing(2);
+    hl->addWidget(compass_, 1);
+    hl->addWidget(level_);
+    compassDock_ = dock(this, tr("Heading"), QStringLiteral("compassDock"), heading);
     convergence_ = new HeadingConvergencePlot(this);
     convergenceDock_ = dock(this, tr("Heading convergence"), QStringLiteral("convergenceDock"), convergence_);
     rateAngle_ = new RateAnglePlot(this);

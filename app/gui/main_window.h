@@ -34,6 +34,7 @@ class LiveView;
 }
 namespace northseek::widgets {
 class AllanPlot;
+class BubbleLevel;
 class CompassDial;
 class DevicePanel;
 class HeadingConvergencePlot;
@@ -80,6 +81,8 @@ public:
     northseek::widgets::DevicePanel* devicePanel() const { return devices_; }
     northseek::widgets::PlanPanel* planPanel() const { return plan_; }
     northseek::widgets::CompassDial* compass() const { return compass_; }
+    // The table tilt under the compass (issue 17): hidden unless the estimate has accelerometers' tilt.
+    northseek::widgets::BubbleLevel* bubbleLevel() const { return level_; }
     northseek::widgets::RateTimePlot* rateTimePlot() const { return rateTime_; }
     northseek::widgets::RateAnglePlot* rateAnglePlot() const { return rateAngle_; }
     northseek::widgets::AllanPlot* allanPlot() const { return allan_; }
@@ -162,6 +165,7 @@ private:
     northseek::widgets::AllanPlot* allan_ = nullptr;
     northseek::widgets::HeadingConvergencePlot* convergence_ = nullptr;
     northseek::widgets::CompassDial* compass_ = nullptr;
+    northseek::widgets::BubbleLevel* level_ = nullptr;
     QTreeWidget* log_ = nullptr;
     QPlainTextEdit* notes_ = nullptr;
     QDockWidget *devicesDock_ = nullptr, *planDock_ = nullptr, *compassDock_ = nullptr,

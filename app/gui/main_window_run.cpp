@@ -6,6 +6,7 @@
 #include "core/experiment/plan_analysis.h"
 #include "core/live/live_view.h"
 #include "core/recording/estimate_json.h"
+#include "widgets/compass/bubble_level.h"
 #include "widgets/compass/compass_dial.h"
 #include "widgets/panels/device_panel.h"
 #include "widgets/panels/plan_panel.h"
@@ -239,6 +240,7 @@ void MainWindow::reanalyze(const QString& method) {
         showWarning(QString()); // this method has a heading: the "no heading" banner was another's
     lastEstimate_ = e;
     compass_->setEstimate(e);
+    level_->setTilt(e.tilt);
     rateAngle_->setEstimate(e);
     logInfo(stream::EventKind::Estimate, tr("Re-analysis (%1, latitude %2°): heading %3° ± %4° (1σ)")
                                              .arg(method)

@@ -4,7 +4,9 @@
 #include "app/gui/run_notice.h"
 
 #include "core/analysis/noise_terms.h"
+#include "core/io/devices.h"
 #include "core/live/live_view.h"
+#include "widgets/compass/bubble_level.h"
 #include "widgets/compass/compass_dial.h"
 #include "widgets/i18n/event_text.h"
 #include "widgets/panels/device_panel.h"
@@ -80,6 +82,7 @@ void MainWindow::resetViews(const experiment::Plan& plan, double latitudeDeg,
     convergence_->clear();
     convergence_->setTrueHeading(std::numeric_limits<double>::quiet_NaN());
     compass_->clear();
+    level_->clear();
     devices_->resetStatus();
     log_->clear();
     showWarning(QString());
@@ -91,6 +94,7 @@ void MainWindow::resetViews(const experiment::Plan& plan, double latitudeDeg,
 void MainWindow::showEstimate(const HeadingEstimate& e) {
     lastEstimate_ = e;
     compass_->setEstimate(e);
+    level_->setTilt(e.tilt);
     rateAngle_->setEstimate(e);
 }
 
@@ -165,6 +169,7 @@ void MainWindow::onFinished(const QString& state, const QString& message) {
     if (!live_->isStaticPlan() && !outcome.method.empty() && !outcome.valid) {
         lastEstimate_ = outcome;
         compass_->setEstimate(outcome);
+        level_->setTilt(outcome.tilt);
         rateAngle_->setEstimate(outcome);
         showNoHeading(QString::fromStdString(outcome.error));
     }
@@ -192,6 +197,10 @@ void MainWindow::onFinished(const QString& state, const QString& message) {
 
 void MainWindow::updatePrediction() {
     plan_->setNoiseModel(devices_->sensorNoise(), devices_->sensorName());
+    // A three-axis IMU (the protocol says so, as it decides what the session records) gives x and y.
+    const QString protocol = devices_->simulated() ? devices_->simulatedSettings().gyroProtocol
+                                                   : devices_->deviceSettings().gyroProtocol;
+    plan_->setGyroAxes(io::gyroProtocolIsImu(protocol) ? 2 : 1);
     std::vector<double> t, s;
     const double end = plan_->planTotalTimeS();
     // Only the plan's own span, so the live estimates fill the convergence plot.

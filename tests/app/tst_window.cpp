@@ -3,11 +3,14 @@
 // are not lost. Offscreen (the offscreen platform's screen is 800x600, smaller than the 1024x600 target).
 #include "app/gui/main_window.h"
 #include "app/gui/session_browser.h"
+#include "widgets/compass/bubble_level.h"
 #include "widgets/compass/compass_dial.h"
 #include "widgets/panels/device_panel.h"
 #include "widgets/panels/plan_panel.h"
 #include "widgets/plots/allan_plot.h"
 #include "widgets/plots/heading_convergence_plot.h"
+#include "widgets/plots/rate_angle_plot.h"
+#include "widgets/plots/rate_time_plot.h"
 
 #include <QDir>
 #include <QDockWidget>
@@ -25,6 +28,9 @@
 #include <QtTest>
 
 #include <cmath>
+
+using northseek::TiltEstimate;
+using northseek::widgets::BubbleLevel;
 
 class TestWindow : public QObject {
     Q_OBJECT
@@ -81,7 +87,11 @@ private slots:
         MainWindow w;
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
-        auto* compassDock = qobject_cast<QDockWidget*>(w.compass()->parentWidget());
+        // The compass shares its dock with the bubble level.
+        QWidget* dockOf = w.compass()->parentWidget();
+        while (dockOf && !qobject_cast<QDockWidget*>(dockOf))
+            dockOf = dockOf->parentWidget();
+        auto* compassDock = qobject_cast<QDockWidget*>(dockOf);
         QVERIFY(compassDock);
         compassDock->hide();
         auto* notesDock = qobject_cast<QDockWidget*>(w.notes()->parentWidget());
@@ -146,6 +156,57 @@ private slots:
 
     // A static run's Allan fit saved as a sensor file: it loads as the gyro's sensor, with the simulated
     // gyro's angle random walk (scc1300: 0.45 deg/sqrt(h)) within the fit's reach of 30 min of data.
+    // --open of a three-axis IMU session (issue 17): the rate plot has the x, y and z traces, the
+    // rate-vs-angle plot y's means on their own sinusoid, and the bubble level the simulated 0.5 deg tilt
+    // within its sigma; a single-axis session shows no level.
+    void replayOfAnImuSessionDrawsEveryAxisAndTheTilt() {
+        const QString sensor = work_.filePath(QStringLiteral("tilted-fog.json"));
+        QFile f(sensor);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(R"({"preset": "fog", "tilt_deg": 0.5, "tilt_azimuth_deg": 30})");
+        f.close();
+        const QString dir = work_.filePath(QStringLiteral("imu-session"));
+        QProcess cli;
+        cli.start(QStringLiteral(NORTHSEEK_CLI_EXE),
+                  {QStringLiteral("simulate"), QStringLiteral("--imu"), QStringLiteral("--plan"),
+                   work_.filePath(QStringLiteral("plan.json")), QStringLiteral("--sensor"), sensor,
+                   QStringLiteral("--heading"), QStringLiteral("41.2"), QStringLiteral("--latitude"),
+                   QStringLiteral("60"), QStringLiteral("--seed"), QStringLiteral("3"),
+                   QStringLiteral("--out"), dir});
+        QVERIFY(cli.waitForFinished(60000));
+        QVERIFY2(cli.exitCode() == 0, cli.readAllStandardError().constData());
+        MainWindow w;
+        QSignalSpy finished(&w, &MainWindow::runFinished);
+        QString err;
+        QVERIFY2(w.openSession(dir, &err), qPrintable(err));
+        QVERIFY(finished.wait(60000));
+        w.rateTimePlot()->replotNow();
+        QCOMPARE(w.rateTimePlot()->axisCount(), 3);
+        for (int axis = 0; axis < 3; ++axis)
+            QVERIFY(w.rateTimePlot()->drawnAxisPoints(axis, false) > 0 &&
+                    w.rateTimePlot()->drawnAxisPoints(axis, true) > 0);
+        QCOMPARE(w.rateAnglePlot()->axisCount(), 2);
+        QCOMPARE(w.rateAnglePlot()->positionCount(1), std::size_t(4));
+        const BubbleLevel* level = w.bubbleLevel();
+        QVERIFY(!level->isHidden() && level->hasTilt() && level->isLevelled());
+        const TiltEstimate& t = level->tilt();
+        QVERIFY2(std::fabs(t.deg - 0.5) <= std::max(3.0 * t.sigma_deg, 1e-3),
+                 qPrintable(QStringLiteral("%1 +- %2").arg(t.deg).arg(t.sigma_deg)));
+        QVERIFY2(std::fabs(t.azimuth_deg - 30.0) <= 3.0 * t.azimuth_sigma_deg + 0.5,
+                 qPrintable(QStringLiteral("%1 +- %2").arg(t.azimuth_deg).arg(t.azimuth_sigma_deg)));
+        QVERIFY2(level->magnitudeText().contains(QStringLiteral("0.5")) ||
+                     level->magnitudeText().contains(QStringLiteral("0.49")),
+                 qPrintable(level->magnitudeText()));
+
+        MainWindow plain;
+        QSignalSpy plainFinished(&plain, &MainWindow::runFinished);
+        QVERIFY2(plain.openSession(session_, &err), qPrintable(err));
+        QVERIFY(plainFinished.wait(60000));
+        QVERIFY(plain.bubbleLevel()->isHidden());
+        QCOMPARE(plain.rateTimePlot()->axisCount(), 1);
+        QCOMPARE(plain.rateAnglePlot()->axisCount(), 1);
+    }
+
     void staticRunSavesASensorFile() {
         const QString plan = work_.filePath(QStringLiteral("static.json"));
         QFile f(plan);

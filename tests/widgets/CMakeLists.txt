@@ -8,3 +8,6 @@ northseek_add_qtest(tst_i18n SOURCES tst_i18n.cpp LIBS northseek_widgets Qt6::Wi
 # heading's method, plan caveats.
 northseek_add_qtest(tst_plot_tools SOURCES tst_plot_tools.cpp LIBS northseek_widgets northseek_resources
                     Qt6::Widgets QCustomPlotQt6::QCustomPlotQt6)
+# A three-axis IMU drawn (issue 17): per-axis rate traces, y's sinusoid, the bubble level, the axis count.
+northseek_add_qtest(tst_imu_views SOURCES tst_imu_views.cpp LIBS northseek_widgets northseek_live northseek_core
+                    northseek_resources Qt6::Widgets)

@@ -408,6 +408,15 @@ void PlanPanel::setOutputDir(const QString& dir) {
     outDir_->setText(dir);
 }
 
+void PlanPanel::setGyroAxes(int axes) {
+    axes_ = std::max(1, axes);
+    updatePrediction();
+}
+
+QString PlanPanel::summaryText() const {
+    return summary_->text();
+}
+
 void PlanPanel::setNoiseModel(const NoiseModel& noise, const QString& sensorName) {
     noise_ = noise;
     sensorName_ = sensorName;
@@ -424,6 +433,7 @@ void PlanPanel::updatePrediction() {
     predEnd_ = 0.0;
     timeToTarget_ = 0.0;
     planTotal_ = 0.0;
+    predAxes_ = 1;
     const auto p = plan();
     if (!p) {
         summary_->setText(QString());
@@ -460,7 +470,9 @@ void PlanPanel::updatePrediction() {
     req.latitude_deg = latitude_->value();
     req.target_deg = predictionTargetDeg();
     req.time_s = planTotal_;
+    req.axes = axes_;
     const northfinding::PlanPrediction pred = northfinding::predictScheme(sp, req);
+    predAxes_ = pred.axes;
     predT_ = pred.time_s;
     predSigma_ = pred.sigma_deg;
     predEnd_ = pred.sigma_deg_at_time;
@@ -484,6 +496,14 @@ void PlanPanel::updatePrediction() {
                   .arg(sensorName_, method,
                        std::isfinite(predEnd_) ? l.toString(predEnd_, 'f', 2) : QStringLiteral("∞"),
                        formatDuration(planTotal_), target));
+    // The axes the figure assumes: with two of equal noise sigma is 1/sqrt(2) of one axis' (METHOD.md 3.10).
+    const QString axesLine =
+        pred.axes >= 2 ? tr("Assumes %1 horizontal gyro axes fused (x and y).").arg(pred.axes)
+        : axes_ >= 2   ? tr("Assumes the x axis alone: this plan's estimator uses one of the %1 horizontal "
+                              "gyro axes.")
+                           .arg(axes_)
+                     : tr("Assumes one gyro axis.");
+    summary_->setText(summary_->text() + QLatin1Char(' ') + axesLine);
 }
 
 void PlanPanel::setEditable(bool editable) {

@@ -41,6 +41,13 @@ public:
 
     // Sensor noise for the prediction.
     void setNoiseModel(const NoiseModel& noise, const QString& sensorName);
+    // The horizontal gyro axes the gyro gives (issue 17): 1, or 2 for a three-axis IMU (x and y; z is
+    // vertical). The prediction fuses as many as the plan's estimator does (predictionAxes(): the joint fit
+    // of four- and N-position plans takes both, two-position and continuous only x) and says so.
+    void setGyroAxes(int axes);
+    int gyroAxes() const { return axes_; }
+    int predictionAxes() const { return predAxes_; }
+    QString summaryText() const; // the prediction's sentence as shown
     // The prediction for the current plan (empty for a static plan or an invalid one).
     const std::vector<double>& predictedTimeS() const { return predT_; }
     const std::vector<double>& predictedSigmaDeg() const { return predSigma_; }
@@ -85,6 +92,7 @@ private:
     bool loading_ = false;
     NoiseModel noise_;
     QString sensorName_;
+    int axes_ = 1, predAxes_ = 1;
     std::vector<double> predT_, predSigma_;
     double predEnd_ = 0.0, timeToTarget_ = 0.0, planTotal_ = 0.0;
 };

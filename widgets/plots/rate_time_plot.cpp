@@ -95,7 +95,7 @@ QCPRange padded(double lo, double hi, double minHalfSpan) {
 struct RateTimePlot::Impl {
     MinMaxPyramid data{4};
     std::unique_ptr<MinMaxPyramid> axes; // y and z gyros: only once a sample has one
-    bool hasY = false, hasZ = false;
+    bool hasY = false, hasZ = false, hasFilteredY = false, hasFilteredZ = false;
     QCPGraph *rawY = nullptr, *rawZ = nullptr, *filteredY = nullptr, *filteredZ = nullptr;
     std::vector<PhaseSpan> spans;
     bool hasFiltered = false, hasAngle = false, hasTemp = false, phaseSeen[4] = {false, false, false, false};
@@ -210,15 +210,17 @@ void RateTimePlot::retranslate() {
     d_->strip->axis(QCPAxis::atLeft)->setLabel(d_->titles[2]);
     d_->strip->axis(QCPAxis::atRight)->setLabel(d_->titles[3]);
     d_->temp->setName(tr("Temperature"));
-    // With more than one gyro axis every trace says its axis (and the raw ones their unit: the legend is read
-    // without the axis title).
+    // With more than one gyro axis the legend names the axes (with their unit: it is read without the axis
+    // titles), one entry each, for its raw and its filtered trace alike (prepareData).
     const bool imu = d_->hasY || d_->hasZ;
-    d_->raw->setName(imu ? tr("x gyro (%1)").arg(unit) : tr("Raw rate"));
-    d_->rawY->setName(tr("y gyro (%1)").arg(unit));
-    d_->rawZ->setName(tr("z gyro (%1)").arg(unit));
-    d_->filtered->setName(imu ? tr("Filtered x") : tr("Filtered rate"));
-    d_->filteredY->setName(tr("Filtered y"));
-    d_->filteredZ->setName(tr("Filtered z"));
+    const QString axisNames[3] = {tr("x gyro (%1)").arg(unit), tr("y gyro (%1)").arg(unit),
+                                  tr("z gyro (%1)").arg(unit)};
+    d_->raw->setName(imu ? axisNames[0] : tr("Raw rate"));
+    d_->filtered->setName(imu ? axisNames[0] : tr("Filtered rate"));
+    d_->rawY->setName(axisNames[1]);
+    d_->filteredY->setName(axisNames[1]);
+    d_->rawZ->setName(axisNames[2]);
+    d_->filteredZ->setName(axisNames[2]);
     d_->angle->setName(tr("Table angle"));
     d_->phaseLegend[static_cast<int>(Phase::Move)]->setName(tr("Moving"));
     d_->phaseLegend[static_cast<int>(Phase::Settle)]->setName(tr("Settling"));
@@ -276,6 +278,8 @@ void RateTimePlot::appendSamples(const Sample* s, std::size_t n, const double* f
             continue;
         d.hasY = d.hasY || std::isfinite(v[RawY]);
         d.hasZ = d.hasZ || std::isfinite(v[RawZ]);
+        d.hasFilteredY = d.hasFilteredY || std::isfinite(v[FilteredY]);
+        d.hasFilteredZ = d.hasFilteredZ || std::isfinite(v[FilteredZ]);
     }
     if (!wasImu && (d.hasY || d.hasZ)) {
         retranslate(); // the x trace's name now says its axis
@@ -308,7 +312,7 @@ void RateTimePlot::clear() {
     d_->spans.clear();
     d_->hasFiltered = d_->hasAngle = d_->hasTemp = false;
     d_->axes.reset();
-    d_->hasY = d_->hasZ = false;
+    d_->hasY = d_->hasZ = d_->hasFilteredY = d_->hasFilteredZ = false;
     retranslate();
     restyle();
     for (int ph = 0; ph < 4; ++ph) {
@@ -453,22 +457,28 @@ void RateTimePlot::prepareData(int widthPx) {
             v *= scale;
         yRangeOf(d.values, lo, hi);
     }
-    legend(d.rawY, d.rawY->visible());
-    legend(d.rawZ, d.rawZ->visible());
     const double rlo = lo, rhi = hi;
     lo = std::numeric_limits<double>::infinity(), hi = -lo;
     fill(d.filtered, Filtered, d.showFiltered && d.hasFiltered, scale, false);
     double flo = lo, fhi = hi;
     std::vector<double> filteredValues = d.filtered->visible() ? d.values : std::vector<double>{};
-    fillFrom(axes, d.filteredY, FilteredY, d.showFiltered && d.hasY, scale, false);
+    fillFrom(axes, d.filteredY, FilteredY, d.showFiltered && d.hasFilteredY, scale, false);
     if (d.filteredY->visible())
         filteredValues.insert(filteredValues.end(), d.values.begin(), d.values.end());
-    fillFrom(axes, d.filteredZ, FilteredZ, d.showFiltered && d.hasZ, scale, false);
+    fillFrom(axes, d.filteredZ, FilteredZ, d.showFiltered && d.hasFilteredZ, scale, false);
     if (d.filteredZ->visible())
         filteredValues.insert(filteredValues.end(), d.values.begin(), d.values.end());
     robustRangeOf(std::move(filteredValues), flo, fhi);
     lo = rlo, hi = rhi;
-    legend(d.filtered, d.showFiltered && d.hasFiltered);
+    // A three-axis IMU: one entry per axis, so the legend still fits a 1024x600 screen: the axis' filtered
+    // trace (bold, in the axis' hue, of which its raw trace is a light tint), or its raw one when the
+    // filter is hidden.
+    const bool imu = d.hasY || d.hasZ;
+    const bool byFiltered = imu && d.filtered->visible();
+    legend(d.raw, !byFiltered);
+    legend(d.rawY, d.rawY->visible() && !byFiltered);
+    legend(d.rawZ, d.rawZ->visible() && !byFiltered);
+    legend(d.filtered, d.filtered->visible());
     legend(d.filteredY, d.filteredY->visible());
     legend(d.filteredZ, d.filteredZ->visible());
     double alo = std::numeric_limits<double>::infinity(), ahi = -alo;
