@@ -3,7 +3,8 @@
 // The phase array (20 MB for 7 h at 100 Hz) does not fit in L2, and one pass per tau over it is memory-bound.
 // So the record is cut into tiles of `tile` terms, and all small cluster sizes are done tile by tile: their
 // three (four) streams x[i], x[i+m], x[i+2m] (x[i+3m]) lie within a window that stays in L2, and the array
-// comes from memory once for all of them. Larger sizes get one pass each, also in tiles. Per-tile partial
+// comes from memory once for all of them. Larger sizes are done tile by tile too, all of them on a run of
+// tiles: their far streams come from memory, x[i] once for all. Per-tile partial
 // sums are added in tile order, so the numbers do not depend on the number of threads. Only the overlapping
 // Allan and Hadamard sums are tiled; the other deviations sum each size in one whole-record pass (their
 // noise identification is tiled all the same).
@@ -24,9 +25,9 @@ constexpr long group = 8;             // tiles per work item for a larger cluste
 
 struct Item {
     enum Type {
-        SmallSizesOnTile, // every small size (and the tiled noise identification) on tile b
-        LargeSizeOnTiles, // size a on tiles b .. b + group - 1
-        WholeRecord,      // size a in one pass (rawSum)
+        SmallSizesOnTile,  // every small size (and the tiled noise identification) on tile b
+        LargeSizesOnTiles, // every larger tiled size on tiles b .. b + group - 1
+        WholeRecord,       // size a in one pass (rawSum)
     } type;
     std::size_t a;
     long b;
@@ -80,16 +81,14 @@ TiledCurve::TiledCurve(Deviation kind, const double* x, std::size_t n, const All
     runs_ = LargeVector<NoiseIdAccumulator>(idCount_ * static_cast<std::size_t>(tiles_));
 }
 
-// Largest sizes first: they are the longest items, so the threads end together.
+// The whole-record sizes first: they are the longest items, so the threads end together.
 std::vector<Item> TiledCurve::items() const {
     std::vector<Item> items;
-    for (std::size_t i = count_; i-- > 0;) {
-        if (i >= tiledCount_)
-            items.push_back({Item::WholeRecord, i, 0});
-        else if (i >= smallCount_)
-            for (long t = 0; t < tiles_; t += group)
-                items.push_back({Item::LargeSizeOnTiles, i, t});
-    }
+    for (std::size_t i = count_; i-- > tiledCount_;)
+        items.push_back({Item::WholeRecord, i, 0});
+    if (tiledCount_ > smallCount_)
+        for (long t = 0; t < tiles_; t += group)
+            items.push_back({Item::LargeSizesOnTiles, 0, t});
     if (smallCount_ > 0 || idCount_ > 0)
         for (long t = 0; t < tiles_; ++t)
             items.push_back({Item::SmallSizesOnTile, 0, t});
@@ -126,9 +125,12 @@ void TiledCurve::run(const Item& it) {
         for (std::size_t i = 0; i < idCount_; ++i)
             tileRun(i, it.b);
         break;
-    case Item::LargeSizeOnTiles:
+    case Item::LargeSizesOnTiles:
+        // Tile by tile, all the larger sizes: their x[i + m], x[i + 2m] (x[i + 3m]) streams come from
+        // memory, but x[i] of the tile is read once for all of them and stays in cache.
         for (long t = it.b; t < std::min(tiles_, it.b + group); ++t)
-            tileSum(it.a, t);
+            for (std::size_t i = smallCount_; i < tiledCount_; ++i)
+                tileSum(i, t);
         break;
     case Item::WholeRecord: {
         const RawSum r = rawSum(kind_, x_, np_, sizes_[it.a]);
