@@ -175,22 +175,34 @@ void Replay::emitUpTo(std::size_t end) {
     while (d->next < end) {
         // The batch runs to the next event's time (or `end`, or kMaxBatch); the event follows the samples
         // before it.
-        std::size_t stop = std::min(end, d->next + kMaxBatch);
         while (d->nextEvent < d->events.size() && eventBefore(d->events[d->nextEvent], all.time(d->next)))
             emit eventRaised(d->events[d->nextEvent++]);
-        if (d->nextEvent < d->events.size()) {
-            const double te = d->events[d->nextEvent].t_s;
-            const std::size_t limit = stop;
-            stop = d->next;
-            while (stop < limit && !(all.time(stop) > te))
-                ++stop;
-            if (stop == d->next) { // the event is due before the next sample
-                emit eventRaised(d->events[d->nextEvent++]);
-                continue;
-            }
+        // Unpacked first, then cut at the event in the unpacked times (one pass over plain doubles, not a
+        // column lookup per sample: a 7-hour session's last event is 25 M samples away). While an event is
+        // pending the unpacking goes piece by piece, so an event costs at most one piece beyond it.
+        constexpr std::size_t kPiece = 4096;
+        const bool eventPending = d->nextEvent < d->events.size();
+        const double te = eventPending ? d->events[d->nextEvent].t_s : 0.0;
+        std::size_t cut = std::min(end, d->next + kMaxBatch) - d->next;
+        QVector<Sample> batch(static_cast<qsizetype>(cut));
+        Sample* const unpacked = batch.data();
+        for (std::size_t have = 0; have < cut;) {
+            const std::size_t n = eventPending ? std::min(kPiece, cut - have) : cut - have;
+            all.copyTo(d->next + have, n, unpacked + have);
+            if (eventPending)
+                for (std::size_t k = have; k < have + n; ++k)
+                    if (unpacked[k].t_s > te) {
+                        cut = k;
+                        break;
+                    }
+            have += n;
         }
-        QVector<Sample> batch(static_cast<qsizetype>(stop - d->next));
-        all.copyTo(d->next, stop - d->next, batch.data());
+        if (cut == 0) { // the event is due before the next sample
+            emit eventRaised(d->events[d->nextEvent++]);
+            continue;
+        }
+        batch.resize(static_cast<qsizetype>(cut));
+        const std::size_t stop = d->next + static_cast<std::size_t>(batch.size());
         bool dwellDone = false;
         for (const Sample& s : batch)
             if (d->dwells.push(s)) {
@@ -216,6 +228,8 @@ void Replay::tick() {
     const double due = t0 + d->speed * static_cast<double>(d->clock.elapsed()) / 1000.0;
     const std::size_t limit = std::min(all.size(), d->next + kSamplesPerTick);
     std::size_t end = d->next;
+    if (d->speed >= 1e30) // as fast as possible: everything is due
+        end = limit;
     while (end < limit && all.time(end) <= due)
         ++end;
     emitUpTo(end);

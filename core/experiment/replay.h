@@ -29,9 +29,10 @@ class Replay : public stream::StreamSource {
 public:
     // At most this many samples per samplesReady batch (a consumer's per-batch arrays stay small), and at
     // most kSamplesPerTick per timer tick when replaying as fast as possible (the event loop runs in
-    // between).
+    // between: about 4 turns a second on the 2-core machine, each redrawing the plots once; 2^19 spent 12 %
+    // of a 7-hour session's open redrawing).
     static constexpr std::size_t kMaxBatch = std::size_t(1) << 15;
-    static constexpr std::size_t kSamplesPerTick = std::size_t(1) << 19;
+    static constexpr std::size_t kSamplesPerTick = std::size_t(1) << 20;
 
     explicit Replay(QObject* parent = nullptr);
     ~Replay() override;
