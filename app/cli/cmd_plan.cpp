@@ -314,7 +314,7 @@ int runPlan(const QStringList& args) {
         return Ok;
     }
     QString text = QStringLiteral("Latitude %1 deg, ARW %2 deg/sqrt(h), bias instability %3 deg/h, %4 "
-                                  "gyro axes (two-position and continuous use the x axis alone)\n")
+                                  "gyro axes (continuous uses the x axis alone)\n")
                        .arg(req.latitude_deg)
                        .arg(req.noise.arw_deg_per_sqrt_h)
                        .arg(req.noise.bias_instability_deg_per_h)

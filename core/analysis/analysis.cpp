@@ -157,7 +157,8 @@ struct Context {
     // The three-axis part (imu_axes.h): the channels' dwell means and the gyro axes the fit uses.
     detail::ImuChannels imu;
     bool useX = true, useY = false;
-    std::vector<AxisInput> tableGyros; // several gyros on one table (table_gyros.h), fused by the fit
+    std::vector<AxisInput> tableGyros;  // several gyros on one table (table_gyros.h), fused by the fit
+    std::vector<AxisInput> classicAxes; // the two-/four-position axes beyond x (imu_axes.h); empty: x alone
     const std::optional<NoiseModel>& noise() const { return options.noise ? checked : inferred; }
 };
 
@@ -253,21 +254,36 @@ HeadingEstimate kalman(const Context& c) {
     return e;
 }
 
+// Two- or four-position on every axis (METHOD.md section 3.10), or x alone. An axis that cannot take part
+// (too few dwells with its values) leaves the estimate to x when the axes were not named (--axes auto), and
+// says so; named, the refusal stands.
+HeadingEstimate classic(const Context& c, Method m) {
+    const double lat = c.options.latitude_deg;
+    auto xAlone = [&] {
+        return m == Method::TwoPosition ? estimateTwoPosition(c.means, lat, c.noise())
+                                        : estimateFourPosition(c.means, lat, c.noise());
+    };
+    HeadingEstimate e = xAlone();
+    if (!c.classicAxes.empty()) {
+        HeadingEstimate all = m == Method::TwoPosition ? estimateTwoPositionAxes(c.classicAxes, lat)
+                                                       : estimateFourPositionAxes(c.classicAxes, lat);
+        if (all.valid || !e.valid || c.options.axes != Axes::Auto)
+            e = std::move(all);
+        else
+            e.diagnostics.push_back("the other axes are left out: " + all.error);
+    }
+    markInferred(c, e);
+    return e;
+}
+
 HeadingEstimate run(const Context& c, Method m) {
     switch (m) {
     case Method::Default:
     case Method::Fit:
         return fit(c);
-    case Method::TwoPosition: {
-        HeadingEstimate e = estimateTwoPosition(c.means, c.options.latitude_deg, c.noise());
-        markInferred(c, e);
-        return e;
-    }
-    case Method::FourPosition: {
-        HeadingEstimate e = estimateFourPosition(c.means, c.options.latitude_deg, c.noise());
-        markInferred(c, e);
-        return e;
-    }
+    case Method::TwoPosition:
+    case Method::FourPosition:
+        return classic(c, m);
     case Method::Kalman:
         return kalman(c);
     case Method::Continuous:
@@ -380,6 +396,7 @@ AnalysisResult analyze(const std::vector<Sample>& samples, const AnalysisOptions
               {},
               true,
               false,
+              {},
               {}};
     // A positions run is never a rotation (its moves add up to turns); a rotation is one whatever its
     // samples say; a bare log is a rotation when the table turned a revolution with no dwell in it.
@@ -411,7 +428,10 @@ AnalysisResult analyze(const std::vector<Sample>& samples, const AnalysisOptions
         // A single-axis stream has no channel means (imuChannels skips them): the x axis' are the fit's own.
         if (c.imu.means.rate_x.empty())
             c.imu.means.rate_x = c.means;
-    } else if (!gyros.empty()) {
+    }
+    if (!c.rotating && c.useX)
+        c.classicAxes = detail::classicAxes(c.imu, c.useY, c.means, c.noise(), options, c.tableGyros);
+    if (!gyros.empty() && (c.rotating || options.axes != Axes::Auto)) {
         gyroNotes.push_back(c.rotating
                                 ? "the table gyros are not used: a rotation is fitted on the x axis alone"
                                 : "the table gyros are not used: --axes " +
@@ -432,9 +452,10 @@ AnalysisResult analyze(const std::vector<Sample>& samples, const AnalysisOptions
         if (e.axes.empty())
             e.axes = {"x"};
     detail::levelAndCheckLatitude(r.estimates, c.imu, options, c.rotating);
-    // What the gyros' own checks found belongs to the fit that used them; that they were left out, to all.
+    // What the gyros' own checks found belongs to the estimates that used them; that they were left out, to
+    // all.
     for (HeadingEstimate& e : r.estimates)
-        if (c.tableGyros.empty() || e.method == "fit")
+        if (c.tableGyros.empty() || e.axes.size() > 1)
             e.diagnostics.insert(e.diagnostics.end(), gyroNotes.begin(), gyroNotes.end());
     if (!spikeNote.empty())
         for (HeadingEstimate& e : r.estimates)

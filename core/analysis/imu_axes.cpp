@@ -104,6 +104,27 @@ HeadingEstimate fitAxes(const ImuChannels& imu, bool useX, bool useY, const Anal
     return e;
 }
 
+std::vector<AxisInput> classicAxes(const ImuChannels& imu, bool useY, const std::vector<PositionMean>& xMeans,
+                                   const std::optional<NoiseModel>& xNoise, const AnalysisOptions& options,
+                                   const std::vector<AxisInput>& tableGyros) {
+    std::vector<AxisInput> axes;
+    if (!useY && tableGyros.empty())
+        return axes;
+    axes.push_back(AxisInput{"x", 0.0, xMeans, xNoise});
+    auto ownOrInferred = [](const std::optional<NoiseModel>& own, const std::vector<PositionMean>& means) {
+        return own ? own : noiseFromDwells(means);
+    };
+    if (useY) {
+        std::optional<NoiseModel> y;
+        if (options.noise)
+            y = raisedToRun(*options.noise, noiseFromDwells(imu.means.rate_y), nullptr);
+        axes.push_back(AxisInput{"y", 90.0, imu.means.rate_y, ownOrInferred(y, imu.means.rate_y)});
+    }
+    for (const AxisInput& g : tableGyros)
+        axes.push_back(AxisInput{g.name, g.azimuth_deg, g.means, ownOrInferred(g.noise, g.means)});
+    return axes;
+}
+
 namespace {
 
 // The vertical gyro's latitude where it is good enough to say something: its sigma (noise only) within

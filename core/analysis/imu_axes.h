@@ -31,6 +31,16 @@ NoiseModel raisedToRun(const NoiseModel& given, const std::optional<NoiseModel>&
 HeadingEstimate fitAxes(const ImuChannels& imu, bool useX, bool useY, const AnalysisOptions& options,
                         const std::vector<northfinding::AxisInput>& tableGyros = {});
 
+// The axes of the two- and four-position estimates when there is more than x (y when used, then the table
+// gyros): x with xNoise (the model those methods use for x: given and checked, or inferred), every other
+// axis with its own model (y: the given one raised to y's dwells; a table gyro: its own) or, without one,
+// the one its dwells imply (noiseFromDwells), as x's is inferred. Empty when x is alone.
+std::vector<northfinding::AxisInput> classicAxes(const ImuChannels& imu, bool useY,
+                                                 const std::vector<PositionMean>& xMeans,
+                                                 const std::optional<NoiseModel>& xNoise,
+                                                 const AnalysisOptions& options,
+                                                 const std::vector<northfinding::AxisInput>& tableGyros);
+
 // Levels every estimate for the tilt the accelerometers measure (options.level: applied or only reported)
 // and adds the vertical gyro's latitude check; nothing when the stream has neither.
 void levelAndCheckLatitude(std::vector<HeadingEstimate>& estimates, const ImuChannels& imu,

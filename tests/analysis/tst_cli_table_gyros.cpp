@@ -199,8 +199,9 @@ private slots:
         QVERIFY(oneLine(sensor.err));
     }
 
-    // plan --axes: two equal axes divide the joint-fit schemes' sigma by sqrt 2 and leave two-position and
-    // continuous (x alone) as they were; --axis-sensor combines different models; the JSON says the count.
+    // plan --axes: two equal axes divide the joint-fit schemes' sigma by sqrt 2 and leave two-position (the
+    // quietest axis at its best heading) and continuous (x alone) as they were; --axis-sensor combines
+    // different models; the JSON says the count.
     void planKnowsTheAxes() {
         auto plan = [&](const QStringList& extra) {
             const auto r =
@@ -217,9 +218,10 @@ private slots:
                               b = two["schemes"].toArray()[i].toObject(),
                               m = mixed["schemes"].toArray()[i].toObject();
             const double s1 = a["sigma_deg_at_time"].toDouble();
-            const bool fused = b["axes"].toInt() == 2;
-            QCOMPARE(fused,
-                     a["scheme"].toString() != "two-position" && a["scheme"].toString() != "continuous");
+            // Two-position: the quietest axis' best-heading figure (unchanged here); continuous: x alone.
+            const bool fused =
+                a["scheme"].toString() != "two-position" && a["scheme"].toString() != "continuous";
+            QCOMPARE(b["axes"].toInt(), a["scheme"].toString() == "continuous" ? 1 : 2);
             QVERIFY(std::fabs(b["sigma_deg_at_time"].toDouble() / s1 - (fused ? 1.0 / std::sqrt(2.0) : 1.0)) <
                     1e-9);
             QVERIFY(std::fabs(m["sigma_deg_at_time"].toDouble() / s1 -

@@ -96,6 +96,61 @@ private slots:
         QVERIFY(std::fabs(ratio / runs - std::sqrt(1.25)) < 0.01);
     }
 
+    // Four-position on both gyros: each axis' atan2 components turned back by its azimuth and combined by
+    // inverse covariance, the same closed form as the fit (white noise). Two-position on two gyros 90 deg
+    // apart: x measures c, b measures s, so both are measured at any heading, with no mirror solution:
+    // var(psi) = (sin^2 psi v_x + cos^2 psi v_b) / A^2, v = ARW^2 / (2 T) per axis (T the dwell); the
+    // errors over the runs follow it.
+    void classicMethodsFuseEveryAxis() {
+        const double a = units::horizontalEarthRateDegPerS(30.0);
+        analysis::AnalysisOptions o = options();
+        o.method = analysis::Method::FourPosition;
+        const TableGyroRun four = tableGyroRun(kFour, xGyro(40.0), {{"b", 90.0, 0.9, 0.004}}, 12);
+        HeadingEstimate e = analysis::analyze(four.samples, o, four.gyros).first();
+        QVERIFY2(e.valid, e.error.c_str());
+        QCOMPARE(e.axes, (std::vector<std::string>{"x", "b"}));
+        const double sx = closedFormDeg(0.45, 3600.0, 30.0), sb = closedFormDeg(0.9, 3600.0, 30.0);
+        const double fused = 1.0 / std::sqrt(1.0 / (sx * sx) + 1.0 / (sb * sb));
+        QVERIFY2(std::fabs(e.sigma_deg * std::min(e.amplitude_dps, a) / a / fused - 1.0) < 0.01,
+                 qPrintable(QString::number(e.sigma_deg)));
+        QCOMPARE(e.sigma_basis, std::string("noise model"));
+
+        o.method = analysis::Method::TwoPosition;
+        double z2 = 0.0;
+        const int runs = 60;
+        for (int k = 0; k < runs; ++k) {
+            const double heading = 6.0 * k + 1.0;
+            const TableGyroRun two = tableGyroRun({0.0, 180.0}, xGyro(heading), {{"b", 90.0, 0.9, -0.003}},
+                                                  300 + static_cast<unsigned>(k));
+            e = analysis::analyze(two.samples, o, two.gyros).first();
+            QVERIFY2(e.valid, e.error.c_str());
+            QCOMPARE(e.axes, (std::vector<std::string>{"x", "b"}));
+            QVERIFY(e.alternative_headings_deg.empty());
+            const double vx = std::pow(units::degPerSqrtHToDegPerSqrtS(0.45), 2) / (2.0 * 900.0);
+            const double vb = std::pow(units::degPerSqrtHToDegPerSqrtS(0.9), 2) / (2.0 * 900.0);
+            // The estimator evaluates it at its own heading (heading_components.cpp).
+            const double p = units::degToRad(e.heading_deg);
+            const double closed =
+                units::radToDeg(std::sqrt(std::pow(std::sin(p), 2) * vx + std::pow(std::cos(p), 2) * vb) / a);
+            QVERIFY2(std::fabs(e.sigma_deg * std::min(e.amplitude_dps, a) / a / closed - 1.0) < 0.01,
+                     qPrintable(QString("heading %1: %2 vs %3").arg(heading).arg(e.sigma_deg).arg(closed)));
+            const double z = std::remainder(e.heading_deg - heading, 360.0) / e.sigma_deg;
+            z2 += z * z;
+        }
+        const double rms = std::sqrt(z2 / runs);
+        qInfo("two-position on x and b, %d runs: rms error / sigma %.3f", runs, rms);
+        QVERIFY2(rms > 0.7 && rms < 1.3, qPrintable(QString::number(rms))); // 60 runs: 99 % band ~0.76-1.23
+
+        // Parallel gyros cannot separate c from s: x alone, and it says so.
+        const TableGyroRun parallel = tableGyroRun({0.0, 180.0}, xGyro(70.0), {{"b", 180.0, 0.9, 0.0}}, 4);
+        e = analysis::analyze(parallel.samples, o, parallel.gyros).first();
+        QVERIFY(e.valid);
+        QCOMPARE(e.axes, std::vector<std::string>{"x"});
+        QVERIFY(std::any_of(e.diagnostics.begin(), e.diagnostics.end(), [](const std::string& d) {
+            return d.find("axes are parallel") != std::string::npos;
+        }));
+    }
+
     // --axes x keeps to the x gyro, and a rotation is fitted on x alone: both say the gyros are left out.
     void explicitAxesLeaveTheGyrosOut() {
         const TableGyroRun run = tableGyroRun(kFour, xGyro(100.0), {{"b", 90.0, 0.9, 0.0}}, 5);
@@ -109,13 +164,15 @@ private slots:
         }));
         const HeadingEstimate plain = analysis::analyze(run.samples, o).first();
         QCOMPARE(e.heading_deg, plain.heading_deg);
-        // Under --method all only the fit fuses; the others stay on x.
+        // Under --method all the fit, two- and four-position fuse; the Kalman filter stays on x.
         o.axes = analysis::Axes::Auto;
         o.method = analysis::Method::All;
         const analysis::AnalysisResult all = analysis::analyze(run.samples, o, run.gyros);
-        QCOMPARE(all.estimates.front().axes, (std::vector<std::string>{"x", "b"}));
-        for (std::size_t i = 1; i < all.estimates.size(); ++i)
-            QCOMPARE(all.estimates[i].axes, std::vector<std::string>{"x"});
+        QCOMPARE(all.estimates.size(), std::size_t(4));
+        for (std::size_t i = 0; i < 3; ++i)
+            QCOMPARE(all.estimates[i].axes, (std::vector<std::string>{"x", "b"}));
+        QCOMPARE(all.estimates[3].method, std::string("kalman"));
+        QCOMPARE(all.estimates[3].axes, std::vector<std::string>{"x"});
     }
 
     // Without its own model a gyro is weighted by its dwells' scatter (the x gyro's model is not lent to

@@ -47,6 +47,17 @@ struct AxisInput {
 // the joint model. Invalid, with the reason, when any axis cannot be fitted on its own terms.
 HeadingEstimate estimateAxesFit(const std::vector<AxisInput>& axes, const FitOptions& options);
 
+// The classic estimates from several horizontal axes (METHOD.md section 3.10; classic_positions.cpp), each
+// axis with its own noise model (none: its dwells' white standard errors). Four-position: each axis' own
+// atan2 components, turned back by its azimuth, combined by their inverse covariances. Two-position: each
+// axis' half difference (w1 - w2) / 2 = A cos(psi + gamma + theta1) is one linear measurement of (c, s); two
+// axes that are not parallel solve for both, so the amplitude is measured, not assumed, and there is no
+// east/west ambiguity (x and y: c from x, s from y). Parallel axes (within 10 deg) cannot, and the x axis'
+// own two-position estimate is returned, saying so. Methods "four-position" / "two-position"; axes and
+// axis_estimates as estimateAxesFit fills them (each axis alone: its own classic estimate of body x).
+HeadingEstimate estimateFourPositionAxes(const std::vector<AxisInput>& axes, double latitudeDeg);
+HeadingEstimate estimateTwoPositionAxes(const std::vector<AxisInput>& axes, double latitudeDeg);
+
 // ---- Tilt of the table axis (METHOD.md section 3.11) ----
 // With the table axis' up end leaning by beta toward azimuth alpha, the accelerometers read (in g)
 //   f_x = -u cos(theta) - v sin(theta) + b_x,   f_y = u sin(theta) - v cos(theta) + b_y,

@@ -1,5 +1,6 @@
 // The classic closed-form estimators (paper eq. 9 and the four-position atan2), kept for comparison with the
 // fit.
+#include "core/math/northfinding/axes.h"
 #include "core/math/northfinding/estimator_internal.h"
 #include "core/math/northfinding/estimators.h"
 #include "core/math/northfinding/noise_covariance.h"
@@ -266,6 +267,191 @@ HeadingEstimate estimateFourPosition(const std::vector<PositionMean>& means, dou
         for (int k = 0; k < 4; ++k)
             if (sameAngle(m.table_deg, th0 + 90.0 * k, tol))
                 e.total_time_s += m.duration_s;
+    return e;
+}
+
+// ---- Several horizontal axes (axes.h) ----
+
+namespace {
+
+// An axis at body azimuth g sees the heading psi + g: body x's components are its own turned back by -g.
+Eigen::Matrix2d turnBack(double azimuthDeg) {
+    const double g = degToRad(azimuthDeg), cg = std::cos(g), sg = std::sin(g);
+    Eigen::Matrix2d r;
+    r << cg, sg, -sg, cg;
+    return r;
+}
+
+// Each axis alone: its own classic estimate, as the heading of body x.
+AxisEstimate alone(const AxisInput& a, const HeadingEstimate& own) {
+    AxisEstimate ae;
+    ae.axis = a.name;
+    ae.azimuth_deg = a.azimuth_deg;
+    ae.valid = own.valid;
+    ae.error = own.error;
+    if (own.valid) {
+        ae.heading_deg = angles::wrap360(own.heading_deg - a.azimuth_deg);
+        ae.sigma_deg = own.sigma_deg;
+    }
+    ae.sigma_basis = own.sigma_basis;
+    ae.bias_dps = own.bias_dps;
+    ae.positions = a.means;
+    return ae;
+}
+
+// The weighted least squares of (c, s) from measurements h_k . (c, s) = d_k with covariances: information
+// sum H_k^T C_k^-1 H_k. False when it is singular to 1e-4 of its largest eigenvalue.
+bool solveComponents(const std::vector<Eigen::Matrix2d>& infoParts,
+                     const std::vector<Eigen::Vector2d>& rhsParts, Eigen::Vector2d& cs,
+                     Eigen::Matrix2d& cov) {
+    Eigen::Matrix2d info = Eigen::Matrix2d::Zero();
+    Eigen::Vector2d rhs = Eigen::Vector2d::Zero();
+    for (std::size_t k = 0; k < infoParts.size(); ++k) {
+        info += infoParts[k];
+        rhs += rhsParts[k];
+    }
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(info);
+    if (!(eig.eigenvalues()(0) > 1e-4 * eig.eigenvalues()(1)))
+        return false;
+    cov = info.inverse();
+    cs = cov * rhs;
+    return true;
+}
+
+// What every combined estimate carries besides its components: the axes, each alone, the first axis'
+// bias, dwells and time, and the basis of its sigma (every axis' noise model, or white).
+void describeAxes(HeadingEstimate& e, const std::vector<AxisInput>& axes,
+                  const std::vector<HeadingEstimate>& own, bool allModels) {
+    e.sigma_basis = allModels ? "noise model" : "white";
+    for (std::size_t k = 0; k < axes.size(); ++k) {
+        e.axes.push_back(axes[k].name);
+        e.axis_estimates.push_back(alone(axes[k], own[k]));
+    }
+    e.bias_dps = own.front().bias_dps;
+    e.positions = own.front().positions;
+    e.total_time_s = own.front().total_time_s;
+}
+
+// Half the difference of one axis' dwells 180 deg apart (the first dwell's angle and its opposite), and its
+// variance: the noise model's covariance of the pooled means when given, else their white standard errors.
+struct HalfDifference {
+    std::string error;
+    double theta1_deg = 0.0, value_dps = 0.0, var = 0.0;
+    bool model = false;
+};
+HalfDifference halfDifference(const std::vector<PositionMean>& means,
+                              const std::optional<NoiseModel>& noise) {
+    HalfDifference h;
+    const double tol = 0.5;
+    if (means.empty()) {
+        h.error = "no dwell data";
+        return h;
+    }
+    h.theta1_deg = means.front().table_deg;
+    const Pooled p1 = pool(means, h.theta1_deg, tol), p2 = pool(means, h.theta1_deg + 180.0, tol);
+    if (p2.count == 0) {
+        h.error = fmt("two-position needs a dwell 180 deg from the first one (at %.1f deg); none found",
+                      h.theta1_deg);
+        return h;
+    }
+    h.value_dps = 0.5 * (p1.mean - p2.mean);
+    h.var = 0.25 * (p1.sem * p1.sem + p2.sem * p2.sem);
+    if (noise) {
+        const auto cov = pooledCovariance(
+            means, {poolWeights(means, h.theta1_deg, tol), poolWeights(means, h.theta1_deg + 180.0, tol)},
+            *noise);
+        if (cov) {
+            h.var = 0.25 * ((*cov)(0, 0) + (*cov)(1, 1) - 2.0 * (*cov)(0, 1));
+            h.model = true;
+        }
+    }
+    if (!(h.var > 0.0) || !std::isfinite(h.var))
+        h.error = "two-position needs the standard error of each dwell (at least 2 samples each)";
+    return h;
+}
+
+} // namespace
+
+HeadingEstimate estimateFourPositionAxes(const std::vector<AxisInput>& axes, double latitudeDeg) {
+    const std::string method = "four-position";
+    if (axes.empty())
+        return invalid(method, "no axis to estimate from");
+    std::vector<HeadingEstimate> own;
+    std::vector<Eigen::Matrix2d> info;
+    std::vector<Eigen::Vector2d> rhs;
+    bool allModels = true;
+    for (const AxisInput& a : axes) {
+        HeadingEstimate e = estimateFourPosition(a.means, latitudeDeg, a.noise);
+        // An axis alone may refuse for want of a signal its noise hides; its components still count.
+        if (!(e.var_c > 0.0 && e.var_s > 0.0))
+            return invalid(method, a.name + " axis: " + e.error);
+        const Eigen::Matrix2d r = turnBack(a.azimuth_deg);
+        Eigen::Matrix2d c;
+        c << e.var_c, e.cov_cs, e.cov_cs, e.var_s;
+        const Eigen::Matrix2d w = (r * c * r.transpose()).inverse();
+        info.push_back(w);
+        rhs.push_back(w * (r * Eigen::Vector2d(e.c_dps, e.s_dps)));
+        allModels = allModels && e.sigma_basis == "noise model";
+        own.push_back(std::move(e));
+    }
+    Eigen::Vector2d cs;
+    Eigen::Matrix2d cov;
+    if (!solveComponents(info, rhs, cs, cov))
+        return invalid(method, "the axes' components are singular");
+    HeadingEstimate e;
+    e.method = method;
+    setHeadingFromComponents(e, cs(0), cs(1), cov(0, 0), cov(1, 1), cov(0, 1), latitudeDeg);
+    describeAxes(e, axes, own, allModels);
+    return e;
+}
+
+HeadingEstimate estimateTwoPositionAxes(const std::vector<AxisInput>& axes, double latitudeDeg) {
+    const std::string method = "two-position";
+    if (axes.empty())
+        return invalid(method, "no axis to estimate from");
+    if (auto msg = validateLatitude(latitudeDeg); !msg.empty())
+        return invalid(method, msg);
+    std::vector<HeadingEstimate> own;
+    std::vector<Eigen::Matrix2d> info;
+    std::vector<Eigen::Vector2d> rhs;
+    std::vector<double> phis;
+    bool allModels = true;
+    for (const AxisInput& a : axes) {
+        const HalfDifference h = halfDifference(a.means, a.noise);
+        if (!h.error.empty())
+            return invalid(method, a.name + " axis: " + h.error);
+        // d = A cos(psi + gamma + theta1) = c cos(phi) - s sin(phi), phi = gamma + theta1.
+        const double phi = degToRad(a.azimuth_deg + h.theta1_deg);
+        const Eigen::Vector2d row(std::cos(phi), -std::sin(phi));
+        phis.push_back(phi);
+        info.push_back(row * row.transpose() / h.var);
+        rhs.push_back(row * h.value_dps / h.var);
+        allModels = allModels && h.model;
+        own.push_back(estimateTwoPosition(a.means, latitudeDeg, a.noise));
+    }
+    if (axes.size() == 1)
+        return own.front();
+    Eigen::Vector2d cs;
+    Eigen::Matrix2d cov;
+    // Parallel axes (within 10 deg, or 180 apart) measure one component twice: no pair spans the plane.
+    double spread = 0.0;
+    for (std::size_t i = 0; i < phis.size(); ++i)
+        for (std::size_t j = i + 1; j < phis.size(); ++j)
+            spread = std::max(spread, std::fabs(std::sin(phis[i] - phis[j])));
+    if (spread < std::sin(degToRad(10.0)) || !solveComponents(info, rhs, cs, cov)) {
+        HeadingEstimate x = own.front();
+        x.diagnostics.push_back("the axes are parallel (within 10 deg): two-position uses the " +
+                                axes.front().name + " axis alone");
+        return x;
+    }
+    HeadingEstimate e;
+    e.method = method;
+    setHeadingFromComponents(e, cs(0), cs(1), cov(0, 0), cov(1, 1), cov(0, 1), latitudeDeg);
+    describeAxes(e, axes, own, allModels);
+    e.diagnostics.push_back(
+        "two-position on " + std::to_string(axes.size()) +
+        " axes: both Earth-rate components measured (no east/west ambiguity, the amplitude "
+        "measured, not assumed)");
     return e;
 }
 

@@ -186,18 +186,21 @@ int axisCount(const PlanRequest& request) {
 }
 
 int axesUsed(Scheme scheme, const PlanRequest& request) {
-    return scheme == Scheme::TwoPosition || scheme == Scheme::Continuous ? 1 : axisCount(request);
+    return scheme == Scheme::Continuous ? 1 : axisCount(request);
 }
 
 double predictSigmaDeg(const SchemeParameters& p, const PlanRequest& request, double totalTimeS) {
     const int used = axesUsed(p.scheme, request);
-    double info = 0.0;
+    double info = 0.0, quietest = kInf;
     for (int k = 0; k < used; ++k) {
         const NoiseModel& m = request.axis_noise.empty() ? request.noise : request.axis_noise[k];
         const double s = predictSigmaDeg(p, m, request.latitude_deg, totalTimeS);
+        quietest = std::min(quietest, s);
         if (s > 0.0 && std::isfinite(s))
             info += 1.0 / (s * s);
     }
+    if (p.scheme == Scheme::TwoPosition)
+        return quietest;
     return info > 0.0 ? 1.0 / std::sqrt(info) : kInf;
 }
 

@@ -56,8 +56,8 @@ struct PlanRequest {
 // The axis count of a request (axis_noise.size() when given, else axes, at least 1).
 int axisCount(const PlanRequest& request);
 
-// How many of the request's axes a scheme's estimator fuses: the joint GLS fit of four-, n-position and
-// maytag plans all of them; the two-position estimate and the continuous regression the x axis alone.
+// How many of the request's axes a scheme's estimator uses: every one, but the continuous regression the x
+// axis alone.
 int axesUsed(Scheme scheme, const PlanRequest& request);
 
 // The carousel for a sensor and a time budget (METHOD.md section 4): the rate from the candidates up to
@@ -89,6 +89,8 @@ double predictSigmaDeg(const SchemeParameters& scheme, const NoiseModel& noise, 
 // The same for the request's axes (axesUsed of them): independent axes each with its own bias add their
 // information on the Earth-rate components, 1 / sigma^2 = sum 1 / sigma_i^2 (exact when each axis'
 // (c, s) covariance is isotropic, as for white noise and the symmetric schemes; request.noise is axis x).
+// Two-position is not isotropic: each axis measures one component, so with axes 90 deg apart its best
+// heading gives the quietest axis' own best-heading figure (min sigma_i; equal axes reach it everywhere).
 double predictSigmaDeg(const SchemeParameters& scheme, const PlanRequest& request, double totalTimeS);
 
 // Shortest total time (s) reaching targetDeg, by bisection over [60 s, 7 days]; +inf when unreachable.

@@ -1,6 +1,7 @@
 // Issue 17: the planner knows how many horizontal gyro axes the estimate fuses. Closed forms: independent
 // axes add their information, 1 / sigma^2 = sum 1 / sigma_i^2 (two equal axes: sigma / sqrt 2), for the
-// schemes whose estimator is the joint fit; two-position and continuous stay on the x axis.
+// schemes whose estimator is the joint fit; two-position gets the quietest axis' best-heading figure, and
+// continuous stays on the x axis.
 #include "core/math/northfinding/planner.h"
 #include "core/math/units.h"
 
@@ -71,19 +72,24 @@ private slots:
         QCOMPARE(predictScheme(npos, r).method, std::string("covariance model"));
     }
 
-    // The two-position estimate and the continuous regression use the x axis alone: more axes change
-    // nothing there, and the prediction says it used one.
-    void twoPositionAndContinuousUseX() {
+    // The continuous regression uses the x axis alone: more axes change nothing there, and the prediction
+    // says it used one. Two-position on axes 90 deg apart: each measures one component, so its best heading
+    // is the quietest axis' own figure (equal axes: unchanged, but at every heading).
+    void twoPositionAndContinuous() {
         PlanRequest one;
         one.noise = white(0.45);
         one.latitude_deg = kLat;
         PlanRequest two = one;
         two.axes = 2;
-        for (const SchemeParameters& p : {SchemeParameters{Scheme::TwoPosition, 2, 1, 5.0, 6.0},
-                                          SchemeParameters{Scheme::Continuous, 0, 0, 5.0, 6.0}}) {
-            QCOMPARE(predictSigmaDeg(p, two, 3600.0), predictSigmaDeg(p, one, 3600.0));
-            QCOMPARE(predictScheme(p, two).axes, 1);
-        }
+        const SchemeParameters cont{Scheme::Continuous, 0, 0, 5.0, 6.0};
+        QCOMPARE(predictSigmaDeg(cont, two, 3600.0), predictSigmaDeg(cont, one, 3600.0));
+        QCOMPARE(predictScheme(cont, two).axes, 1);
+        const SchemeParameters twoPos{Scheme::TwoPosition, 2, 1, 5.0, 6.0};
+        QCOMPARE(predictSigmaDeg(twoPos, two, 3600.0), predictSigmaDeg(twoPos, one, 3600.0));
+        QCOMPARE(predictScheme(twoPos, two).axes, 2);
+        PlanRequest mixed = one;
+        mixed.axis_noise = {white(0.9), white(0.45)};
+        QCOMPARE(predictSigmaDeg(twoPos, mixed, 3600.0), predictSigmaDeg(twoPos, white(0.45), kLat, 3600.0));
         // The time to a target shrinks by half for a white-noise fit with two equal axes (sigma ~ 1/sqrt T).
         const SchemeParameters four{Scheme::FourPosition, 4, 1, 0.0, 6.0};
         one.target_deg = two.target_deg = 1.0;
