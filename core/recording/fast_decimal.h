@@ -3,9 +3,12 @@
 // writes are short decimals ("-0.44", "0.009000000000000001"); those take Clinger's fast path, and the rest
 // (exponents, longer mantissas) std::from_chars, so every value is the correctly rounded double, the one
 // std::from_chars gives for the same text.
+#include <charconv>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <initializer_list>
+#include <system_error>
 
 namespace northseek::recording::detail {
 
@@ -119,6 +122,22 @@ inline const char* fastDecimal(const char* p, const char* e, double& out) {
         return nullptr;
     out = neg ? -v : v;
     return p;
+}
+
+// A plain number at p, followed by whatever ends the field: fastDecimal, else std::from_chars (as RowParser's
+// slow path reads the same bytes). nullptr when neither gives a finite value, or when the text starts with
+// what RowParser treats specially (a '+' before a long number): the row is then RowParser's to judge.
+inline const char* plainNumber(const char* p, const char* e, double& d) {
+    if (p == e)
+        return nullptr;
+    if (const char* q = fastDecimal(p, e, d))
+        return q;
+    if (*p == '+')
+        return nullptr;
+    const auto res = std::from_chars(p, e, d);
+    if (res.ec != std::errc() || !std::isfinite(d))
+        return nullptr;
+    return res.ptr;
 }
 
 } // namespace northseek::recording::detail

@@ -9,10 +9,6 @@
 #include "core/recording/csv_layout.h"
 #include "core/recording/fast_decimal.h"
 
-#include <charconv>
-#include <cmath>
-#include <system_error>
-
 namespace northseek::recording::detail {
 
 class RateLineScanner {
@@ -84,21 +80,7 @@ public:
     }
 
 private:
-    // A plain number at p: the fast path, else std::from_chars (as RowParser's slow path reads the same
-    // bytes); nullptr when neither gives a finite value, or when the text starts with something RowParser
-    // treats specially (a '+' before a long number, an empty field).
-    static const char* number(const char* p, const char* e, double& d) {
-        if (p == e)
-            return nullptr;
-        if (const char* q = fastDecimal(p, e, d))
-            return q;
-        if (*p == '+')
-            return nullptr;
-        const auto res = std::from_chars(p, e, d);
-        if (res.ec != std::errc() || !std::isfinite(d))
-            return nullptr;
-        return res.ptr;
-    }
+    static const char* number(const char* p, const char* e, double& d) { return plainNumber(p, e, d); }
 
     int fields_ = 0;
     int timeField_ = -1, rateField_ = -1;

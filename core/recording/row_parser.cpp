@@ -48,7 +48,51 @@ float& imuField(Col c, Sample& s) {
 
 } // namespace
 
+bool RowParser::recorderRow(std::string_view line, Sample& s) const {
+    const char* p = line.data();
+    const char* const e = p + line.size();
+    double t = 0.0, rate = 0.0;
+    double optional[2] = {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
+    if (!(p = plainNumber(p, e, t)) || p == e || *p != ',')
+        return false;
+    if (!(p = plainNumber(p + 1, e, rate)) || p == e || *p != ',')
+        return false;
+    ++p;
+    for (double& v : optional) { // table_deg, temp_c: empty (unknown) or a number
+        if (p < e && *p != ',' && !(p = plainNumber(p, e, v)))
+            return false;
+        if (p == e || *p != ',')
+            return false;
+        ++p;
+    }
+    const char* word = p;
+    while (p < e && *p != ',')
+        ++p;
+    if (p == e)
+        return false;
+    Phase phase = s.phase;
+    if (p > word &&
+        (phase = parsePhase(std::string_view(word, static_cast<std::size_t>(p - word)))) == Phase::Unknown)
+        return false;
+    ++p;
+    int position = s.position;
+    if (p < e) {
+        const auto res = std::from_chars(p, e, position);
+        if (res.ec != std::errc() || res.ptr != e || position < -1)
+            return false;
+    }
+    s.t_s = t;
+    s.rate_dps = rate;
+    s.table_deg = optional[0];
+    s.temp_c = optional[1];
+    s.phase = phase;
+    s.position = position;
+    return true;
+}
+
 std::string RowParser::parse(std::string_view line, Sample& s) const {
+    if (recorder_ && recorderRow(line, s))
+        return {};
     auto isEnd = [](const char* p, const char* e) { return p == e || *p == ',' || *p == '\r'; };
     const char* p = line.data();
     const char* const e = line.data() + line.size();

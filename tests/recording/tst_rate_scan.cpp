@@ -1,7 +1,8 @@
-// The ratesOnly read's fast path (issue 20: rate_scan.h, fast_decimal.h). It must be invisible: every
-// decimal it reads is the double std::from_chars gives for the same text, and a ratesOnly read of any file
-// gives what the full read gives for the same columns (the same rates bit for bit, the same tau0, or the same
-// FILE:LINE message), whatever the padding, line ends, signs, exponents, comments and damage.
+// The reader's fast paths (issue 20: rate_scan.h, fast_decimal.h, RowParser's recorder rows). They must be
+// invisible: every decimal read is the double std::from_chars gives for the same text; a ratesOnly read of
+// any file gives what the full read gives for the same columns (the same rates bit for bit, the same tau0, or
+// the same FILE:LINE message), and a recorder's row what the general loop gives it, whatever the padding,
+// line ends, signs, exponents, comments and damage.
 #include "core/recording/fast_decimal.h"
 #include "core/recording/gyro_log.h"
 
@@ -9,6 +10,7 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <algorithm>
 #include <charconv>
 #include <cstdint>
 #include <cstring>
@@ -65,7 +67,72 @@ class TestRateScan : public QObject {
         QCOMPARE(bits(ra.tau0_s), bits(rb.tau0_s));
     }
 
+    // A log in the recorder's layout (RowParser's fast path) against the same rows with their fields in the
+    // reverse order (the general loop, which the fast path must equal): every Sample field bit for bit, or
+    // the same message.
+    void recorderRowsAsTheGeneralLoop(const std::vector<QByteArray>& rows, const char* what) {
+        QByteArray forward = "t_s,rate_dps,table_deg,temp_c,phase,position\n";
+        QByteArray reverse = "position,phase,temp_c,table_deg,rate_dps,t_s\n";
+        for (const QByteArray& row : rows) {
+            QList<QByteArray> f = row.split(',');
+            std::reverse(f.begin(), f.end());
+            forward += row + '\n';
+            reverse += f.join(',') + '\n';
+        }
+        const std::string pf = write(forward), pr = write(reverse);
+        ReadOptions o;
+        o.allowNonUniform = true;
+        const auto a = readGyroLog(pf, o);
+        const auto b = readGyroLog(pr, o);
+        QVERIFY2(a.index() == b.index(), what);
+        if (const auto* eb = std::get_if<LogError>(&b)) {
+            const LogError& ea = std::get<LogError>(a);
+            QCOMPARE(ea.line, eb->line);
+            // With the fields reversed a row of the wrong length is misread from its other end: only the
+            // line of the refusal can agree then.
+            if (QByteArray(what).count(',') == 5)
+                QVERIFY2(ea.problem == eb->problem, (ea.problem + " / " + eb->problem).c_str());
+            return;
+        }
+        const std::vector<Sample>& sa = std::get<GyroLog>(a).samples;
+        const std::vector<Sample>& sb = std::get<GyroLog>(b).samples;
+        QCOMPARE(sa.size(), sb.size());
+        for (std::size_t i = 0; i < sa.size(); ++i) {
+            QVERIFY2(bits(sa[i].t_s) == bits(sb[i].t_s) && bits(sa[i].rate_dps) == bits(sb[i].rate_dps) &&
+                         bits(sa[i].table_deg) == bits(sb[i].table_deg) &&
+                         bits(sa[i].temp_c) == bits(sb[i].temp_c) && sa[i].phase == sb[i].phase &&
+                         sa[i].position == sb[i].position && sa[i].seq == sb[i].seq,
+                     what);
+        }
+    }
+
 private slots:
+    // The recorder's rows (RowParser's fast path) and their damaged or unusual variants: as the general
+    // loop reads them.
+    void recorderLayoutReadAsTheGeneralLoop() {
+        std::vector<QByteArray> good;
+        for (int i = 0; i < 20000; ++i) {
+            const QByteArray t = QByteArray::number(i * 0.001, 'g', 17);
+            const char* phases[] = {"dwell", "move", "settle", ""};
+            good.push_back(t + ',' + QByteArray::number((i % 41 - 20) * 0.02, 'g', 17) + ',' +
+                           (i % 3 ? QByteArray() : QByteArray::number(i % 360 * 1.5)) + ',' +
+                           (i % 5 ? QByteArray("25") : QByteArray()) + ',' + phases[i % 4] + ',' +
+                           (i % 7 ? QByteArray::number(i % 9 - 1) : QByteArray()));
+        }
+        recorderRowsAsTheGeneralLoop(good, "the recorder's rows");
+        const char* odd[] = {
+            "7,1,,25,dwell,0,",         "7,1,,25,dwell",     "7,1,,25,Dwell,0",  "7,1,,25,dwell,-2",
+            "7,1,,25,dwell,1.5",        "7,1,,25, dwell,0",  "7,1,,25,dwell, 3", "7,1,x,25,dwell,0",
+            "7,1,,25e0,dwell,0",        "7,1,,+25,dwell,0",  "7,1, ,25,dwell,0", "7,,,25,dwell,0",
+            "7,1,,nan,dwell,0",         "7,1,,25,dwell,0\r", "7,1,,25,,",        "7,1,1e400,25,dwell,0",
+            "7,1,,25,dwell,99999999999"};
+        for (const char* row : odd) {
+            std::vector<QByteArray> rows(good.begin(), good.begin() + 5);
+            rows.push_back(row);
+            recorderRowsAsTheGeneralLoop(rows, row);
+        }
+    }
+
     // The fast path claims the correctly rounded value whenever it answers (Clinger's up to a 2^53 mantissa,
     // the checked quotient up to 19 digits, at most 22 decimals): checked against std::from_chars (correctly
     // rounded by the standard) on a million random decimals of 1 to 20 significant digits, the 20-digit ones
