@@ -162,7 +162,25 @@ void GyroNoiseBlocks::generate(Block& b, std::uint64_t index) const {
             out[j] = whiteSigma_ * normal(g, z);
     }
     b.memberEnd.assign(members_.size(), 0.0);
-    for (std::size_t m = 0; m < members_.size(); ++m) {
+    std::size_t m = 0;
+    // Two members at a time: their generators and recursions are independent, so the core overlaps them
+    // (the bank is ~20 members, most of a simulation's time); each member draws the same numbers as alone and
+    // out[j] adds them in the same order, so the block is bit for bit the one-at-a-time block.
+    for (; m + 1 < members_.size(); m += 2) {
+        Xoshiro256 g0 = engine(seed_, FirstMember + m, index);
+        Xoshiro256 g1 = engine(seed_, FirstMember + m + 1, index);
+        const double phi0 = members_[m].phi, gain0 = members_[m].gain;
+        const double phi1 = members_[m + 1].phi, gain1 = members_[m + 1].gain;
+        double x0 = 0.0, x1 = 0.0;
+        for (std::size_t j = 0; j < n; ++j) {
+            x0 = phi0 * x0 + gain0 * normal(g0, z);
+            x1 = phi1 * x1 + gain1 * normal(g1, z);
+            out[j] = (out[j] + x0) + x1;
+        }
+        b.memberEnd[m] = x0;
+        b.memberEnd[m + 1] = x1;
+    }
+    for (; m < members_.size(); ++m) {
         Xoshiro256 g = engine(seed_, FirstMember + m, index);
         const double phi = members_[m].phi, gain = members_[m].gain;
         double x = 0.0;
