@@ -9,6 +9,7 @@ Stages, all on inputs made here from fixed seeds (the same bytes every time):
   simulate   `northseek-cli simulate` of a static plan of --hours at --rate-hz into a session folder
   wc -l      the yardstick: `wc -l` of that session's samples.csv (the speed of reading the file at all)
   allan      `northseek-cli allan SESSION --taus log:100 --json`
+  gui-open   `northseek --open SESSION --quit-when-drawn` (under xvfb-run without a display): until all drawn
   allan-2.52M, numpy-2.52M
              the same on a 7-hour 100 Hz session (2.52 M rows) against the plain-numpy script beside this
              one (allan_numpy.py, numpy.loadtxt + vectorised OADEV), which also checks that both curves agree
@@ -111,6 +112,17 @@ def main():
     row("wc -l", rows, wc_wall, wc_mb, 1.0)
     wall, mb = timed([cli, "allan", big, "--taus", "log:100", "--json"], a.runs)
     row("allan", rows, wall, mb, wall / wc_wall)
+    # The GUI opening the session until all of it is drawn (--quit-when-drawn: read, replayed into every view,
+    # Allan curve, one full render), under xvfb-run when there is no display; the whole process is timed.
+    gui = os.path.join(os.path.dirname(cli), "northseek")
+    xvfb = shutil.which("xvfb-run")
+    display = os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")
+    if os.path.exists(gui) and (display or xvfb):
+        gui_argv = ([] if display else [xvfb, "-a"]) + [gui, "--open", big, "--quit-when-drawn"]
+        wall, mb = timed(gui_argv, a.runs)
+        row("gui-open", rows, wall, mb, wall / wc_wall)
+    else:
+        print("gui-open       no northseek beside the CLI, or no display and no xvfb-run: skipped")
 
     # 2.52 M rows: 7 h at 100 Hz, against numpy.
     small = os.path.join(a.dir, "small")
