@@ -15,6 +15,7 @@
 #include <QFileInfo>
 #include <QPlainTextEdit>
 #include <QProcess>
+#include <QRegularExpression>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -121,6 +122,39 @@ private slots:
         QImage img(png);
         QVERIFY(!img.isNull());
         QVERIFY(img.width() >= 800 && img.height() >= 500);
+    }
+    void guiOpenPrintsWhenTheSessionIsDrawn() {
+        // --open --print-timings --quit-when-drawn (issue 20): the window reads the session, replays it into
+        // every view, draws it and quits by itself, saying when on one stderr line whose phases add up.
+        QTemporaryDir dir;
+        const QString plan = dir.filePath(QStringLiteral("static.json"));
+        QFile f(plan);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(R"({"name": "Static", "scheme": "static", "duration_s": 120, "settle_s": 0, "warmup_s": 0})");
+        f.close();
+        const QString session = dir.filePath(QStringLiteral("s"));
+        const Result sim =
+            runExe(QStringLiteral(NORTHSEEK_CLI_EXE),
+                   {QStringLiteral("simulate"), QStringLiteral("--plan"), plan, QStringLiteral("--heading"),
+                    QStringLiteral("30"), QStringLiteral("--latitude"), QStringLiteral("29.5"),
+                    QStringLiteral("--rate-hz"), QStringLiteral("200"), QStringLiteral("--out"), session});
+        QVERIFY2(sim.exitCode == 0, qPrintable(sim.err));
+        const Result r = runExe(QStringLiteral(NORTHSEEK_GUI_EXE),
+                                {QStringLiteral("--open"), session, QStringLiteral("--print-timings"),
+                                 QStringLiteral("--quit-when-drawn")});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        const QRegularExpression line(QStringLiteral(
+            R"(northseek: opened (.+), drawn ([0-9.]+) s after start \(window ([0-9.]+) s, read ([0-9.]+) s, )"
+            R"(replayed and analysed ([0-9.]+) s, drawn ([0-9.]+) s\), peak ([0-9]+) MB resident)"));
+        const QRegularExpressionMatch m = line.match(r.err);
+        QVERIFY2(m.hasMatch(), qPrintable(r.err));
+        QCOMPARE(m.captured(1), session);
+        double phases = 0.0;
+        for (int i = 3; i <= 6; ++i)
+            phases += m.captured(i).toDouble();
+        // Each phase is printed to 0.01 s: their sum is the total within the rounding of five numbers.
+        QVERIFY2(std::fabs(phases - m.captured(2).toDouble()) <= 0.03, qPrintable(r.err));
+        QVERIFY(m.captured(7).toInt() > 10);
     }
     void guiRejectsBadOptions() {
         Result r =
