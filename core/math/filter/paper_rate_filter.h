@@ -35,6 +35,8 @@ private:
     Eigen::Vector2d x_;
     Eigen::Matrix2d p_;
     double gain_ = 0.0;
+    bool steady_ = false;     // P reached its fixed point: update() reuses steadyK_
+    Eigen::Vector2d steadyK_; // the Kalman gain of the last full step
 };
 
 } // namespace northseek::filter

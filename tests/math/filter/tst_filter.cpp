@@ -9,6 +9,7 @@
 #include <QtTest>
 
 #include <cmath>
+#include <cstdint>
 
 using namespace northseek;
 using namespace northseek::filter;
@@ -54,6 +55,31 @@ private slots:
         const double q = o.process_variance, r = o.measurement_variance;
         const double pp = 0.5 * (q + std::sqrt(q * q + 4 * q * r));
         QVERIFY2(std::fabs(f.gain() / (pp / (pp + r)) - 1.0) < 1e-6, qPrintable(QString::number(f.gain())));
+    }
+    void paperFilterSteadyPathIsTheFullAlgebra() {
+        // Once P stops moving, update() skips the covariance algebra (a 7-hour replay's filtered rate): every
+        // output and gain stays bit for bit what the full step gives, on data and with the defaults.
+        PaperRateFilter::Options o;
+        o.initial_rate_dps = 0.3;
+        PaperRateFilter f(o);
+        Eigen::Vector2d x = Eigen::Vector2d::Constant(o.initial_rate_dps);
+        Eigen::Matrix2d p = Eigen::Matrix2d::Identity();
+        std::uint64_t state = 20;
+        int same = 0;
+        for (int i = 0; i < 400000; ++i) {
+            state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+            const double rate = 0.3 + 0.06 * (static_cast<double>(state >> 11) * 0x1.0p-53 - 0.5);
+            const Eigen::Vector2d xp = o.a * x;
+            Eigen::Matrix2d pp = o.a * p * o.a.transpose();
+            pp(0, 0) += o.process_variance;
+            const Eigen::Vector2d k = pp.col(0) / (pp(0, 0) + o.measurement_variance);
+            x = xp + k * (rate - xp(0));
+            p = pp - k * pp.row(0);
+            const double y = f.update(rate);
+            same += y == x(0) && f.gain() == k(0);
+        }
+        QCOMPARE(same, 400000);
+        QVERIFY(f.covariance() == p);
     }
     void paperFilterSmoothsWhiteNoise() {
         // At steady state it is an exponential smoother: var(out) / var(in) = K / (2 - K) on white input.
