@@ -7,6 +7,9 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#if defined(__SSE2__) && defined(__GNUC__)
+#include <emmintrin.h>
+#endif
 #include <initializer_list>
 #include <system_error>
 
@@ -73,6 +76,74 @@ inline bool roundedQuotient(std::uint64_t mant, int k, double& out) {
 #endif
 }
 
+#if defined(__SSE2__) && defined(__GNUC__)
+// The value of 8 ASCII digits, the first the most significant (the SWAR conversion of D. Lemire, "Faster
+// parsing of floating-point numbers", Software: Practice and Experience 51(8), 2021): pairs, then quads, then
+// all eight, with three multiplications.
+inline std::uint64_t eightDigits(std::uint64_t v) {
+    v = (v & 0x0F0F0F0F0F0F0F0FULL) * 2561 >> 8;
+    v = (v & 0x00FF00FF00FF00FFULL) * 6553601 >> 16;
+    return (v & 0x0000FFFF0000FFFFULL) * 42949672960001ULL >> 32;
+}
+
+// The value of the n <= 16 digits at s; the 8 bytes at s and at s + n - 8 must be readable.
+inline std::uint64_t digitsValue(const char* s, unsigned n) {
+    if (n == 0)
+        return 0;
+    std::uint64_t a = 0;
+    std::memcpy(&a, s, 8);
+    if (n <= 8) // the digits moved to the top bytes; the zero bytes below them read as leading zeros
+        return eightDigits(a << (8 * (8 - n)));
+    std::uint64_t b = 0;
+    std::memcpy(&b, s + n - 8, 8);
+    return eightDigits(a << (8 * (16 - n))) * 100000000ULL + eightDigits(b);
+}
+
+// fastDecimal's numbers of at most 15 digits and 15 characters ([-]digits[.digits], the usual rate and
+// t_s), with no loop over the characters: one 16-byte compare finds the digits and the dot, and the mantissa
+// is built from whole words. A loop whose end depends on each number's length mispredicts on almost every
+// row; this does not. The same mantissa and power of ten as fastDecimal, so the same double. nullptr for
+// anything else (fastDecimal then reads it). The 24 bytes at p must be readable.
+inline const char* shortDecimal(const char* p, double& out) {
+    static constexpr double pow10[] = {1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                       1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
+    static constexpr std::uint64_t tens[] = {1ULL,
+                                             10ULL,
+                                             100ULL,
+                                             1000ULL,
+                                             10000ULL,
+                                             100000ULL,
+                                             1000000ULL,
+                                             10000000ULL,
+                                             100000000ULL,
+                                             1000000000ULL,
+                                             10000000000ULL,
+                                             100000000000ULL,
+                                             1000000000000ULL,
+                                             10000000000000ULL,
+                                             100000000000000ULL,
+                                             1000000000000000ULL};
+    const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p));
+    const __m128i d = _mm_sub_epi8(v, _mm_set1_epi8('0'));
+    const __m128i isDigit = _mm_cmpeq_epi8(_mm_min_epu8(d, _mm_set1_epi8(9)), d); // '0'..'9' as unsigned
+    const unsigned digits = static_cast<unsigned>(_mm_movemask_epi8(isDigit));
+    const unsigned dots = static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(v, _mm_set1_epi8('.'))));
+    const unsigned neg = p[0] == '-';
+    const unsigned len = static_cast<unsigned>(__builtin_ctz(~((digits | dots) >> neg))); // < 17
+    const unsigned dotIn = (dots >> neg) & ((1u << len) - 1);
+    const unsigned count = len - (dotIn != 0);
+    if (count == 0 || neg + len >= 16 || (dotIn & (dotIn - 1)) != 0 || (p[neg + len] | 0x20) == 'e')
+        return nullptr;
+    const char* s = p + neg;
+    const unsigned whole = dotIn ? static_cast<unsigned>(__builtin_ctz(dotIn)) : len;
+    const unsigned frac = dotIn ? len - whole - 1 : 0;
+    const std::uint64_t mant = digitsValue(s, whole) * tens[frac] + digitsValue(s + whole + 1, frac);
+    const double x = static_cast<double>(mant) / pow10[frac]; // mant < 10^15 < 2^53: Clinger's exact case
+    out = neg ? -x : x;
+    return s + len;
+}
+#endif
+
 // Clinger's fast path (W. D. Clinger, "How to read floating point numbers accurately", PLDI 1990):
 // [+-]digits[.digits] is mantissa / 10^k; when the mantissa is at most 2^53 and k at most 22 both are exact
 // doubles, so one IEEE division rounds the exact quotient once: the correctly rounded value. Returns the end
@@ -82,6 +153,11 @@ inline const char* fastDecimal(const char* p, const char* e, double& out) {
     static constexpr double pow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
                                        1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
     constexpr std::uint64_t exactMantissa = std::uint64_t(1) << 53;
+#if defined(__SSE2__) && defined(__GNUC__)
+    if (e - p >= 24)
+        if (const char* q = shortDecimal(p, out))
+            return q;
+#endif
     bool neg = false;
     if (p < e && (*p == '-' || *p == '+')) {
         neg = *p == '-';

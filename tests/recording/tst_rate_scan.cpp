@@ -107,6 +107,43 @@ class TestRateScan : public QObject {
     }
 
 private slots:
+    // With room behind it (a number inside a row) fastDecimal takes a short number without its character
+    // loop: the same end and the same double as the loop gives the same text with nothing behind it, for
+    // every terminator a field can meet (an exponent, a second dot and padding included) and whatever bytes
+    // follow.
+    void shortNumbersReadAsTheLoop() {
+        std::mt19937_64 rng(21);
+        const char terminators[] = {',', '\n', 'e', 'E', '.', ' ', '\r', 'x', '-'};
+        int compared = 0;
+        for (int k = 0; k < 500000; ++k) {
+            std::string s = (rng() % 3 == 0) ? "-" : "";
+            const int digits = 1 + static_cast<int>(rng() % 17);
+            const int dot = static_cast<int>(rng() % static_cast<unsigned>(digits + 2)) - 1; // -1: none
+            for (int i = 0; i < digits; ++i) {
+                if (i == dot)
+                    s += '.';
+                s += static_cast<char>('0' + rng() % 10);
+            }
+            if (dot == digits)
+                s += '.';
+            s += terminators[rng() % sizeof terminators];
+            std::string padded = s;
+            if (s.back() == '.') // a dot ends a number only when it has one: else it is the number's own
+                padded += ',';
+            while (padded.size() < 48)
+                padded += static_cast<char>("0123456789.,e-"[rng() % 14]);
+            double a = 0.0, b = 0.0;
+            const char* qa = detail::fastDecimal(padded.data(), padded.data() + padded.size(), a);
+            const char* qb = detail::fastDecimal(s.data(), s.data() + s.size(), b);
+            QVERIFY2((qa == nullptr) == (qb == nullptr), s.c_str());
+            if (!qa)
+                continue;
+            QVERIFY2(qa - padded.data() == qb - s.data() && bits(a) == bits(b), s.c_str());
+            ++compared;
+        }
+        QVERIFY(compared > 300000);
+    }
+
     // The recorder's rows (RowParser's fast path) and their damaged or unusual variants: as the general
     // loop reads them.
     void recorderLayoutReadAsTheGeneralLoop() {
