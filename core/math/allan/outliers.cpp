@@ -9,14 +9,6 @@ namespace northseek::allan {
 
 namespace {
 
-double median(std::vector<double>& v) {
-    if (v.empty())
-        return 0.0;
-    const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
-    std::nth_element(v.begin(), mid, v.end());
-    return *mid;
-}
-
 // The k-th smallest of a[0, n) (a is reordered), for the block medians: quickselect whose partition passes
 // have no data-dependent branch (a swap every step, the boundary moved by the comparison), which on noise
 // (every comparison a coin toss) is ~3x std::nth_element's mispredicted branches. The order statistic is
@@ -24,7 +16,11 @@ double median(std::vector<double>& v) {
 // those equal to it (quantized rates repeat a lot), so it always shrinks. Finite values only.
 double kthSmallest(double* a, std::size_t n, std::size_t k) {
     std::size_t lo = 0, hi = n;
-    while (hi - lo > 12) {
+    for (int round = 0; hi - lo > 12; ++round) {
+        if (round == 64) { // input built to defeat the median of three: introselect's guarantee instead
+            std::nth_element(a + lo, a + k, a + hi);
+            return a[k];
+        }
         const double x = a[lo], y = a[lo + (hi - lo) / 2], z = a[hi - 1];
         const double p = std::max(std::min(x, y), std::min(std::max(x, y), z)); // median of three
         std::size_t lt = lo;
@@ -59,6 +55,14 @@ double kthSmallest(double* a, std::size_t n, std::size_t k) {
     return a[k];
 }
 
+// The k-th smallest of v (reordered): kthSmallest when every value has a rank, else nth_element's answer.
+double orderStatistic(std::vector<double>& v, std::size_t k) {
+    if (std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); }))
+        return kthSmallest(v.data(), v.size(), k);
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+    return v[k];
+}
+
 } // namespace
 
 SpikeReport findSpikes(const double* rates, std::size_t n, const SpikeOptions& options) {
@@ -79,11 +83,7 @@ SpikeReport findSpikes(const double* rates, std::size_t n, const SpikeOptions& o
         for (std::size_t b = task * perTask; b < std::min(blocks, (task + 1) * perTask); ++b) {
             const std::size_t lo = b * block, hi = b + 1 == blocks ? n : lo + block;
             scratch.assign(rates + lo, rates + hi);
-            const bool finite =
-                std::all_of(scratch.begin(), scratch.end(), [](double v) { return std::isfinite(v); });
-            // A NaN has no rank: such a block keeps nth_element's answer, whatever it is.
-            level[b] =
-                finite ? kthSmallest(scratch.data(), scratch.size(), scratch.size() / 2) : median(scratch);
+            level[b] = orderStatistic(scratch, scratch.size() / 2); // a NaN block: nth_element's answer
         }
     });
     auto levelOf = [&](std::size_t i) { return level[std::min(i / block, blocks - 1)]; };
@@ -96,11 +96,11 @@ SpikeReport findSpikes(const double* rates, std::size_t n, const SpikeOptions& o
             dev.push_back(std::fabs(rates[i] - levelOf(i)));
     if (dev.empty())
         return report;
-    report.robust_sigma = 1.4826 * median(dev);
-    const auto q = dev.begin() + static_cast<std::ptrdiff_t>(0.999 * static_cast<double>(dev.size() - 1));
-    std::nth_element(dev.begin(), q, dev.end());
+    report.robust_sigma = 1.4826 * orderStatistic(dev, dev.size() / 2);
+    const double q999 =
+        orderStatistic(dev, static_cast<std::size_t>(0.999 * static_cast<double>(dev.size() - 1)));
     report.threshold_dps =
-        std::max(options.threshold_sigma * report.robust_sigma, options.quantile_factor * *q);
+        std::max(options.threshold_sigma * report.robust_sigma, options.quantile_factor * q999);
     if (!(report.threshold_dps > 0.0)) // quantized output stuck on one value: no yardstick
         return report;
     // The scan in as many stretches as threads, each its own list, joined in order: indices stay ascending.

@@ -208,6 +208,14 @@ private slots:
         for (double& v : y)
             v = 0.02 * std::round(v / 0.02);
         check(y);
+        // Ordered runs, the quickselect's classic worst cases: a ramp and an organ pipe, spikes on top.
+        for (double& v : y)
+            v = 0.15 * rng.gaussian();
+        std::sort(y.begin(), y.end());
+        std::reverse(y.begin() + static_cast<long>(n / 2), y.end());
+        for (std::size_t i : {std::size_t(5), std::size_t(777777), n - 3})
+            y[i] += 3.0;
+        check(y);
     }
 
     // End to end: a log with lost lines is measured, not refused; the kinds that need the phase say why.
