@@ -7,6 +7,7 @@
 #include "core/experiment/session_manifest.h"
 #include "core/math/clock/angle_track.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace northseek::experiment {
@@ -39,8 +40,15 @@ void Experiment::wireBench() {
             d->replies.pop_front();
             const double gyroT = d->clockModel.gyroTimeAt(r.host);
             d->positions.append(r.host, gyroT, r.deg, r.sent, r.received);
-            if (std::isfinite(gyroT))
-                seq->tablePosition(gyroT, r.deg);
+            // The reading was taken between the query and the reply: half the round trip either side of
+            // its placement, in gyro seconds (the clock model's rate: the speed-up of a simulated bench).
+            const double rate = d->clockModel.rate();
+            const double unc = 0.5 * (r.received - r.sent) * (std::isfinite(rate) ? rate : 1.0);
+            // A reading cannot have been taken after the gyro samples that arrived after it: one placed
+            // later than the newest sample in is the clock model's error (a host stall), and a reading that
+            // far ahead would let the sequencer give every sample before it an extrapolated angle.
+            if (std::isfinite(gyroT) && gyroT <= d->newestGyroT)
+                seq->tablePosition(gyroT, r.deg, unc);
         }
     };
     connect(gyro, &io::GyroSource::readingsReady, seq,
@@ -49,6 +57,8 @@ void Experiment::wireBench() {
                 s.reserve(r.size());
                 for (const io::GyroReading& x : r) {
                     d->clockModel.addArrival(x.host_t_s, x.t_s);
+                    if (std::isfinite(x.t_s))
+                        d->newestGyroT = std::max(d->newestGyroT, x.t_s);
                     s.append(x.toSample());
                 }
                 placeReplies(false);

@@ -273,6 +273,7 @@ bool Experiment::start(QString* error) {
         // A host stall of 50 ms (a loaded machine) is 10 s of gyro time at 200x: readings that far apart are
         // still interpolated (the plateau's rate is steady), and as far extrapolated.
         so.angleMaxGapS = so.angleExtrapolateS = std::max(so.angleMaxGapS, 0.05 * c.sim.accel);
+        so.angleFitMaxHalfWindowS = std::max(so.angleFitMaxHalfWindowS, so.angleMaxGapS);
     }
     so.estimator = [options = planAnalysisOptions(c.plan, c.latitude_deg, d->sensorNoise)](
                        const std::vector<Sample>& data, bool) {
@@ -318,15 +319,23 @@ bool Experiment::start(QString* error) {
 static QJsonObject tableAngleJson(const Sequencer& seq, const clock::ClockModel& m) {
     const Sequencer::AngleStats& a = seq.angleStats();
     auto num = [](double v) { return std::isfinite(v) ? QJsonValue(v) : QJsonValue(); };
-    return QJsonObject{{"source", seq.tableAngleSource()},
-                       {"readings", a.readings},
-                       {"measured_samples", a.measured},
-                       {"extrapolated_samples", a.extrapolated},
-                       {"commanded_samples", a.commanded},
-                       {"clock", QJsonObject{{"gyro_s_per_host_s", num(m.rate())},
-                                             {"latency_s", num(m.latencyS())},
-                                             {"latency95_s", num(m.latency95S())},
-                                             {"steps", static_cast<qint64>(m.steps())}}}};
+    return QJsonObject{
+        {"source", seq.tableAngleSource()},
+        {"readings", a.readings},
+        {"measured_samples", a.measured},
+        {"extrapolated_samples", a.extrapolated},
+        {"commanded_samples", a.commanded},
+        // Of the measured: fitted through the readings around them, how far a reading typically
+        // sat off the fitted curve, and the share of readings the fits gave no weight.
+        {"fitted_samples", a.fitted},
+        {"fit_scatter_deg", num(a.fitted > 0 ? a.fitScaleSumDeg / double(a.fitted) : NAN)},
+        {"fit_rejected_share",
+         num(a.fitUsedSum + a.fitRejectedSum > 0.0 ? a.fitRejectedSum / (a.fitUsedSum + a.fitRejectedSum)
+                                                   : NAN)},
+        {"clock", QJsonObject{{"gyro_s_per_host_s", num(m.rate())},
+                              {"latency_s", num(m.latencyS())},
+                              {"latency95_s", num(m.latency95S())},
+                              {"steps", static_cast<qint64>(m.steps())}}}};
 }
 
 // The run is over: results into session.json, the files closed, the devices released; then finished().

@@ -15,6 +15,7 @@
 
 #include <deque>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <optional>
 
@@ -34,6 +35,7 @@ struct Experiment::Impl {
         double host, deg, sent, received;
     };
     std::deque<Reply> replies; // position replies not yet placed on the gyro clock (bench_wiring.cpp)
+    double newestGyroT = -std::numeric_limits<double>::infinity(); // the newest gyro sample's t_s so far
     std::function<void(bool all)> placeReplies;
     QJsonObject session;
     std::unique_ptr<QTemporaryDir> linkDir;

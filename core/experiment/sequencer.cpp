@@ -241,11 +241,11 @@ void Sequencer::tableAngle(double deg) {
         tableDeg_ = deg;
 }
 
-void Sequencer::tablePosition(double t_s, double deg) {
+void Sequencer::tablePosition(double t_s, double deg, double timeUncS) {
     if (!std::isfinite(t_s) || !std::isfinite(deg))
         return;
     expectReadings_ = true;
-    if (track_.add(t_s, deg))
+    if (track_.add(t_s, deg, timeUncS))
         ++angleStats_.readings;
     if (!held_.empty() && isRunning()) {
         releaseHeld();
@@ -263,12 +263,28 @@ QString Sequencer::tableAngleSource() const {
 // samples are angleHoldS ahead of it with none (extrapolated from the last readings, else modelled); when the
 // rotation has ended meanwhile, everything held goes on.
 void Sequencer::releaseHeld() {
+    const double fitW = opt_.angleFitHalfWindowS;
     while (!held_.empty() && !isFinished()) {
         Sample s = held_.front();
-        const std::optional<double> at = track_.angleAt(s.t_s);
+        const bool waited = held_.back().t_s - s.t_s > opt_.angleHoldS;
+        std::optional<double> at;
+        if (rotating_ && fitW > 0.0) {
+            if (const std::optional<clock::LocalAngleFit> f =
+                    track_.fittedAt(s.t_s, fitW, opt_.angleFitMaxHalfWindowS, opt_.angleFitMinEachSide)) {
+                at = f->deg;
+                ++angleStats_.fitted;
+                angleStats_.fitScaleSumDeg += f->scaleDeg;
+                angleStats_.fitRejectedSum += static_cast<double>(f->rejected);
+                angleStats_.fitUsedSum += static_cast<double>(f->used);
+            } else if (!waited &&
+                       !(track_.lastTimeS() >= s.t_s + std::max(fitW, opt_.angleFitMaxHalfWindowS))) {
+                break; // the readings of the fit's window after it are still to come
+            }
+        }
+        if (!at)
+            at = track_.angleAt(s.t_s);
         std::optional<double> deg = at;
         if (!deg) {
-            const bool waited = held_.back().t_s - s.t_s > opt_.angleHoldS;
             if (rotating_ && !waited && !(track_.lastTimeS() >= s.t_s))
                 break;
             deg = track_.extrapolate(s.t_s, opt_.angleExtrapolateS); // past the last reading, or in a hole
@@ -277,7 +293,10 @@ void Sequencer::releaseHeld() {
         if (deg && rotating_)
             ++(at ? angleStats_.measured : angleStats_.extrapolated);
         markAndRoute(s, deg && rotating_ ? *deg : nan);
-        track_.dropBefore(s.t_s - 5.0); // the rate's baseline stays
+        track_.dropBefore(
+            s.t_s -
+            std::max(5.0,
+                     2.0 * opt_.angleFitMaxHalfWindowS)); // the rate's baseline and the fit's window stay
     }
 }
 

@@ -55,6 +55,14 @@ public:
         double angleHoldS = 10.0;
         double angleExtrapolateS = 10.0;
         double angleMaxGapS = 10.0; // readings further apart are not interpolated across (extrapolated)
+        // A rotating sample's angle is fitted through every reading within this many gyro seconds either
+        // side, and at least angleFitMinEachSide readings each side up to angleFitMaxHalfWindowS
+        // (AngleTrack::fittedAt: a robust local quadratic), so it waits until readings reach that far;
+        // interpolated between the two readings either side only where the fit cannot be made. 0: always
+        // interpolated.
+        double angleFitHalfWindowS = 2.0;
+        double angleFitMaxHalfWindowS = 10.0;
+        std::size_t angleFitMinEachSide = 8;
         // false: a static plan's samples are passed on but not kept (recordedSamples() stays empty). Its
         // hours of samples are the recorder's business, and `simulate` of a 7-hour 1 kHz run would otherwise
         // hold 1.8 GB. Plans with positions or rotation keep them regardless: their dwell means and
@@ -102,6 +110,11 @@ public:
     struct AngleStats {
         qint64 measured = 0, extrapolated = 0, commanded = 0;
         qint64 readings = 0; // table readings received (tablePosition)
+        // Of the measured: fitted through the readings around them (the rest interpolated); the sum of the
+        // fits' robust scatter (its mean: how far a reading typically sits off the fitted curve, deg) and of
+        // the readings the fits gave no weight, per fit.
+        qint64 fitted = 0;
+        double fitScaleSumDeg = 0.0, fitRejectedSum = 0.0, fitUsedSum = 0.0;
     };
     const AngleStats& angleStats() const { return angleStats_; }
     // "measured" when most rotating samples were interpolated or extrapolated from readings, else
@@ -121,7 +134,8 @@ public slots:
     void tableAngle(double deg); // position polls; used for samples taken while moving
     // One table reading on the gyro clock (t_s: gyro time of the reading, deg: the table's reading, wrapped
     // or not). Readings must come in increasing t_s; while rotating they give every sample its angle.
-    void tablePosition(double t_s, double deg);
+    // timeUncS: how far t_s may be off (half the query's round trip on the gyro clock; NaN: not known).
+    void tablePosition(double t_s, double deg, double timeUncS = std::numeric_limits<double>::quiet_NaN());
     // The bench will send readings (tablePosition): hold rotating samples for them from the rotation's first
     // sample, even before the first reading has been placed on the gyro clock.
     void expectTableReadings() { expectReadings_ = true; }

@@ -444,9 +444,11 @@ private slots:
         ModelBench bench(benchOptions());
         QCOMPARE(bench.run(seq), State::Done);
         QCOMPARE(seq.dataSamples().size(), size_t(3600)); // 720 deg at 20 deg/s = 36 s at 100 Hz
-        // The recorded angle is measured (issue #16): interpolated between the encoder's readings every 0.1
-        // s, so it advances at the table's rate, sample by sample, to within an encoder count per reading
-        // interval (360 / 1536000 deg over 10 samples).
+        // The recorded angle is measured (issue #16): fitted through the encoder's readings (every 0.1 s) of
+        // the 2 s either side, so it advances at the table's rate, sample by sample, to within an encoder
+        // count (360 / 1536000 deg: the fit's window gains and loses a quantized reading from one sample to
+        // the next), and two where the window's far end leaves the spin-up ramp (a quadratic follows a
+        // ramp's kink only so far).
         const auto& d = seq.dataSamples();
         QCOMPARE(seq.tableAngleSource(), QStringLiteral("measured"));
         QVERIFY(seq.angleStats().readings > 300);
@@ -454,7 +456,7 @@ private slots:
             double step = d[i].table_deg - d[i - 1].table_deg;
             if (step < -180)
                 step += 360;
-            QVERIFY2(std::fabs(step - 0.2) < 360.0 / 1536000.0 / 10.0 + 1e-9,
+            QVERIFY2(std::fabs(step - 0.2) < 4.0 * 360.0 / 1536000.0,
                      qPrintable(QString::number(step, 'g', 12)));
         }
         QVERIFY(rec.hasEvent("move", "rotate at 20 deg/s"));

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace northseek::clock {
 
@@ -30,9 +31,10 @@ AngleTrack::AngleTrack(double maxGapS) : maxGapS_(maxGapS > 0.0 ? maxGapS : 2.0)
 
 void AngleTrack::clear() {
     pts_.clear();
+    fitCache_.valid = false;
 }
 
-bool AngleTrack::add(double tS, double deg) {
+bool AngleTrack::add(double tS, double deg, double timeUncS) {
     if (!std::isfinite(tS) || !std::isfinite(deg))
         return false;
     // Replies come one after another, so a reading placed before the previous ones means those were placed
@@ -48,7 +50,7 @@ bool AngleTrack::add(double tS, double deg) {
             predicted += rate * (tS - last.t);
         unwrapped = deg + 360.0 * std::round((predicted - deg) / 360.0);
     }
-    pts_.push_back({tS, unwrapped});
+    pts_.push_back({tS, unwrapped, timeUncS});
     ++count_;
     return true;
 }
@@ -65,6 +67,62 @@ std::optional<double> AngleTrack::angleAt(double tS) const {
     if (b.t - a.t > maxGapS_)
         return std::nullopt;
     return a.deg + (b.deg - a.deg) * (tS - a.t) / (b.t - a.t);
+}
+
+std::optional<LocalAngleFit> AngleTrack::fittedAt(double tS, double halfWindowS, double maxHalfWindowS,
+                                                  std::size_t minEachSide) const {
+    if (pts_.empty() || !std::isfinite(tS) || !(halfWindowS > 0.0))
+        return std::nullopt;
+    maxHalfWindowS = std::max(maxHalfWindowS, halfWindowS);
+    minEachSide = std::max<std::size_t>(minEachSide, 1);
+    const auto byTime = [](const Point& p, double v) { return p.t < v; };
+    // [mid, end) the readings after tS, [begin, mid) those at or before it.
+    const auto mid =
+        std::upper_bound(pts_.begin(), pts_.end(), tS, [](double v, const Point& p) { return v < p.t; });
+    const std::size_t after = static_cast<std::size_t>(pts_.end() - mid);
+    const std::size_t before = static_cast<std::size_t>(mid - pts_.begin());
+    if (after < minEachSide || before < minEachSide)
+        return std::nullopt;
+    // Each side: halfWindowS, or out to its minEachSide-th reading when that is further.
+    const double right = std::max(tS + halfWindowS, (mid + static_cast<long>(minEachSide) - 1)->t);
+    const double left = std::min(tS - halfWindowS, (mid - static_cast<long>(minEachSide))->t);
+    if (right > tS + maxHalfWindowS || left < tS - maxHalfWindowS || pts_.back().t < right)
+        return std::nullopt;
+    const auto lo = std::lower_bound(pts_.begin(), mid, left, byTime);
+    const auto hi =
+        std::upper_bound(mid, pts_.end(), right, [](double v, const Point& p) { return v < p.t; });
+    const std::size_t count = static_cast<std::size_t>(hi - lo);
+    if (fitCache_.valid && count > 0 && fitCache_.n == count && fitCache_.first == lo->t &&
+        fitCache_.last == (hi - 1)->t) {
+        LocalAngleFit f = fitCache_.fit;
+        const double x = tS - fitCache_.t0;
+        f.deg += f.rateDps * x + 0.5 * f.accelDps2 * x * x;
+        f.rateDps += f.accelDps2 * x;
+        return f;
+    }
+    std::vector<double> t, deg, unc;
+    t.reserve(static_cast<std::size_t>(hi - lo));
+    deg.reserve(t.capacity());
+    unc.reserve(t.capacity());
+    for (auto it = lo; it != hi; ++it) {
+        if (it != lo && it->t - (it - 1)->t > maxGapS_)
+            return std::nullopt; // the link was down inside the window: no curve across it
+        t.push_back(it->t);
+        deg.push_back(it->deg);
+        unc.push_back(it->unc);
+    }
+    // The fit itself needs fewer on each side with weight: the window was widened for readings, good or not.
+    const std::optional<LocalAngleFit> f = fitLocalAngle(t.data(), deg.data(), unc.data(), t.size(), tS,
+                                                         std::max<std::size_t>(2, minEachSide / 4));
+    fitCache_.valid = f.has_value();
+    if (f) {
+        fitCache_.first = t.front();
+        fitCache_.last = t.back();
+        fitCache_.n = t.size();
+        fitCache_.t0 = tS;
+        fitCache_.fit = *f;
+    }
+    return f;
 }
 
 std::optional<double> AngleTrack::extrapolate(double tS, double aheadS) const {

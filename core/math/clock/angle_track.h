@@ -1,8 +1,11 @@
 #pragma once
 // The table angle measured: position replies placed on the gyro clock, and the angle of any gyro sample
 // interpolated between them (issue #16). Pure C++17.
+#include "core/math/clock/local_angle_fit.h"
+
 #include <cstddef>
 #include <deque>
+#include <limits>
 #include <optional>
 
 namespace northseek::clock {
@@ -46,12 +49,21 @@ public:
     // degrees); it is unwrapped here by continuity: the turn that puts it nearest the previous reading
     // advanced by the last segment's rate. A reading at or before previous ones replaces them (replies come
     // in order, so those were placed too late). false for non-finite input.
-    bool add(double tS, double deg);
+    // timeUncS: how far the reading's time may be off, gyro s (NaN: not known), for fittedAt's weights.
+    bool add(double tS, double deg, double timeUncS = std::numeric_limits<double>::quiet_NaN());
     void clear();
 
     // The unwrapped angle at gyro time tS, linear between the readings either side; nullopt outside them, or
     // across a hole longer than maxGapS.
     std::optional<double> angleAt(double tS) const;
+    // The unwrapped angle at gyro time tS from every reading within tS +- halfWindowS (fitLocalAngle: a
+    // robust local quadratic, so a few readings placed far off do not move it). Where fewer than
+    // minEachSide readings lie within halfWindowS on a side (a host stall holds the replies back, then they
+    // come in a burst), that side reaches out to its minEachSide-th reading, at most maxHalfWindowS.
+    // nullopt while readings do not yet reach that far after tS (ask again later), when a side has too few
+    // readings within maxHalfWindowS, or across a hole longer than maxGapS inside the window.
+    std::optional<LocalAngleFit> fittedAt(double tS, double halfWindowS, double maxHalfWindowS,
+                                          std::size_t minEachSide) const;
     // The angle at tS from the reading at or before it and the rate ending there, for at most
     // aheadS past that reading: past the last reading, or inside a hole too long to interpolate across.
     std::optional<double> extrapolate(double tS, double aheadS) const;
@@ -67,13 +79,22 @@ public:
 
 private:
     struct Point {
-        double t, deg;
+        double t, deg, unc;
     };
     double rateEndingAt(std::size_t k) const;
     static constexpr double baselineS = 1.0;
     double maxGapS_;
     std::deque<Point> pts_;
     std::size_t count_ = 0;
+    // The last fit and the readings it was made from (first and last time, count): the samples between
+    // two readings mostly share one window, and the same readings give the same curve, evaluated anew.
+    struct FitCache {
+        double first = 0.0, last = 0.0, t0 = 0.0;
+        std::size_t n = 0;
+        bool valid = false;
+        LocalAngleFit fit;
+    };
+    mutable FitCache fitCache_;
 };
 
 } // namespace northseek::clock

@@ -5,7 +5,7 @@ add_library(northseek_northfinding STATIC
     dwell_tracker.h dwell_tracker.cpp dwell_detection.cpp
     heading_components.cpp
     fit_internal.h fit.cpp fit_design.cpp fit_weighting.cpp fit_diagnostics.cpp
-    classic_positions.cpp continuous.cpp table_motion.h table_motion.cpp
+    classic_positions.cpp continuous.cpp table_motion.h table_motion.cpp table_segments.h table_segments.cpp
     noise_covariance.h noise_covariance.cpp planner.h planner.cpp
     axes.h axes_internal.h axes_fit.cpp channel_means.cpp tilt.cpp)
 target_include_directories(northseek_northfinding PUBLIC ${CMAKE_SOURCE_DIR})

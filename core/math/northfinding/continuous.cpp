@@ -5,6 +5,7 @@
 #include "core/math/northfinding/estimator_internal.h"
 #include "core/math/northfinding/estimators.h"
 #include "core/math/northfinding/table_motion.h"
+#include "core/math/northfinding/table_segments.h"
 #include "core/math/units.h"
 
 #include <Eigen/Dense>
@@ -174,12 +175,33 @@ HeadingEstimate estimateContinuous(const std::vector<Sample>& samples, const Con
     if (all.size() < 10)
         return invalid(method, "continuous rotation needs samples with a table angle (got " +
                                    std::to_string(all.size()) + ")");
+    // The angles cleaned against the steady segments they lie on (table_segments.h): an angle far off its
+    // segment's fit is replaced by the fit, and what lies off the fit at a segment's ends or between
+    // segments is acceleration, left out.
+    const detail::CleanedAngles cleaned = detail::cleanTableAngles(all);
+    std::vector<Sample> cleanedSamples;
+    cleanedSamples.reserve(all.size());
+    double offFitS = 0.0;
+    for (size_t i = 0; i < all.size(); ++i) {
+        if (cleaned.ramp[i]) {
+            if (i > 0)
+                offFitS += std::min(all[i]->t_s - all[i - 1]->t_s, 1.0);
+            continue;
+        }
+        cleanedSamples.push_back(*all[i]);
+        cleanedSamples.back().table_deg = cleaned.table_deg[i];
+    }
+    all.clear();
+    for (const Sample& s : cleanedSamples)
+        all.push_back(&s);
+    if (all.size() < 10)
+        return invalid(method, "continuous rotation: no steady turning of the table found in its angles");
     // The table's rate from its own angles; samples on a ramp or at a reversal are left out (the gyro's
     // response to angular acceleration and the angle's interpolation error are largest there).
     const detail::TableMotion motion = detail::tableMotion(all);
     Data d;
     d.s.reserve(all.size());
-    double rampS = 0.0, turned = 0.0;
+    double rampS = offFitS, turned = 0.0;
     for (size_t i = 0; i < all.size(); ++i) {
         // Turned angle, not net angle: a reversal turns back over the same ground.
         if (i > 0)
@@ -239,6 +261,12 @@ HeadingEstimate estimateContinuous(const std::vector<Sample>& samples, const Con
                 static_cast<double>(options.min_batches)));
     }
     setHeadingFromComponents(e, beta(0), beta(1), cov(0, 0), cov(1, 1), cov(0, 1), options.latitude_deg);
+    if (cleaned.replaced > 0)
+        e.diagnostics.push_back(fmt("table angle: %.2g %% of the samples' angles were more than %.2g deg off "
+                                    "their steady segment's fit and replaced by it (%.0f segments)",
+                                    100.0 * static_cast<double>(cleaned.replaced) /
+                                        static_cast<double>(std::max<size_t>(cleaned.inSegments, 1)),
+                                    4.685 * cleaned.scatterDeg, static_cast<double>(cleaned.segments)));
     if (rampS > 0.0)
         e.diagnostics.push_back(
             fmt("%.1f s of table acceleration (ramps, reversals) left out of the fit", rampS));

@@ -48,8 +48,8 @@ class TstClock : public QObject {
 private slots:
     // Drift of 40 ppm and 15 ms of jitter over 3 ms of latency: the envelope finds the rate to a few ppm (a
     // few microseconds over the offset's +-2 s) and the
-    // minimum-delay line to under a millisecond (from the 2 s after each query), where a least-squares line of the same arrivals sits
-    // half the jitter (7.5 ms) lower.
+    // minimum-delay line to under a millisecond (from the 2 s after each query), where a least-squares line
+    // of the same arrivals sits half the jitter (7.5 ms) lower.
     void envelopeRecoversDriftAndRejectsJitter() {
         Link l;
         l.ratio = 1.0 + 40e-6;
@@ -259,6 +259,99 @@ private slots:
         // v^2 / (2 a) = 7.5 deg, and 0.1 % of 1800 deg adds 1.8 deg.
         const double modelled = 30.0 * gyroT.back();
         QVERIFY(std::fabs(modelled - truth.back()) > 5.0);
+    }
+
+    // Readings through a loaded host at --accel 200 (issue #16), against the simulated table's truth
+    // (30 deg/s, 0.1 % fast, 0.5 % once-per-revolution ripple, wrapped 0..360 as a rotary stage says them).
+    // One query in flight, the next at most 50 ms after the last: the reading is taken as the query
+    // arrives, and placed at the round trip's midpoint with half the round trip as its uncertainty. 88 % of
+    // the round trips take 0.3 ms; 12 % are held up 0.05..1 s of gyro time (a host stall x 200) on their way
+    // back, so those readings sit up to 15 deg behind their placement. Interpolating between the readings
+    // either side passes that on; the robust local fit through every reading of +-2 s, weighted by their
+    // round trips, stays within a tenth of a degree of the truth.
+    void localFitThroughMisplacedReadings() {
+        noise::TurntableParams p;
+        p.max_velocity_dps = 40.0;
+        p.max_accel_dps2 = 60.0;
+        p.speed_scale_error = 1e-3;
+        p.speed_ripple_fraction = 5e-3;
+        noise::TurntableModel table(p);
+        QVERIFY(table.moveVelocity(30.0));
+        table.advance(5.0); // past the spin-up
+        noise::Random rng(16);
+        AngleTrack track(10.0);
+        std::vector<double> truthT, truthDeg;
+        const double t0 = table.time_s();
+        int misplaced = 0, readings = 0;
+        double nextQuery = t0, replyAt = -1.0, sent = 0.0, reading = 0.0;
+        for (int k = 0; k < 60000; ++k) { // 60 s in 1 ms steps
+            table.advance(1e-3);
+            const double t = table.time_s();
+            truthT.push_back(t);
+            truthDeg.push_back(table.true_position_deg());
+            if (replyAt < 0.0 && t >= nextQuery) {
+                sent = t;
+                reading = std::fmod(table.true_position_deg(), 360.0);
+                const bool held = rng.uniform() < 0.12;
+                misplaced += held ? 1 : 0;
+                replyAt = t + (held ? 0.05 + 0.95 * rng.uniform() : 0.0003);
+                nextQuery = t + 0.05;
+            }
+            if (replyAt >= 0.0 && t >= replyAt) {
+                track.add(0.5 * (sent + t), reading, 0.5 * (t - sent));
+                ++readings;
+                replyAt = -1.0;
+            }
+        }
+        double worstFit = 0.0, worstInterp = 0.0, sum2 = 0.0;
+        int n = 0, times = 0;
+        for (std::size_t i = 0; i < truthT.size(); i += 10) {
+            const double t = truthT[i];
+            if (t < t0 + 5.0 || t > t0 + 55.0)
+                continue;
+            ++times;
+            const auto f = track.fittedAt(t, 2.0, 10.0, 8);
+            if (!f)
+                continue; // too few readings of weight on a side (held replies in a row): interpolated
+            const double e = std::remainder(f->deg - truthDeg[i], 360.0);
+            worstFit = std::max(worstFit, std::fabs(e));
+            sum2 += e * e;
+            ++n;
+            if (const auto a = track.angleAt(t))
+                worstInterp = std::max(worstInterp, std::fabs(std::remainder(*a - truthDeg[i], 360.0)));
+        }
+        qInfo("%d of %d readings misplaced: local fit at %.1f %% of the times, worst %.3f deg, rms %.4f; "
+              "interpolation worst %.1f deg",
+              misplaced, readings, 100.0 * n / times, worstFit, std::sqrt(sum2 / n), worstInterp);
+        QVERIFY(misplaced > readings / 10);
+        QVERIFY(n > 0.9 * times);
+        QVERIFY2(worstFit < 0.1, qPrintable(QString::number(worstFit)));
+        QVERIFY(worstInterp > 3.0);
+        // Not enough readings after a time yet: no fit (the caller waits); bad input: none either.
+        QVERIFY(!track.fittedAt(truthT.back() + 1.0, 2.0, 10.0, 8));
+        QVERIFY(!track.fittedAt(std::nan(""), 2.0, 10.0, 8));
+        QVERIFY(!track.fittedAt(t0 + 30.0, 0.0, 10.0, 8));
+    }
+
+    // The fit itself: exact on a quadratic (a constant acceleration, a reversal's ramp), and a minority of
+    // readings however far off (a whole turn, 40 deg) gets no weight.
+    void localFitIsExactOnAQuadraticAndRejectsOutliers() {
+        std::vector<double> t, deg;
+        for (int i = -30; i <= 30; ++i) {
+            const double x = 0.05 * i;
+            t.push_back(100.0 + x);
+            deg.push_back(500.0 + 30.0 * x - 30.0 * x * x); // 30 deg/s decelerating at 60 deg/s^2
+        }
+        deg[3] += 360.0;
+        deg[10] -= 40.0;
+        deg[40] += 25.0;
+        deg[41] += 25.0;
+        const auto f = clock::fitLocalAngle(t.data(), deg.data(), nullptr, t.size(), 100.0);
+        QVERIFY(f);
+        QVERIFY2(std::fabs(f->deg - 500.0) < 1e-6, qPrintable(QString::number(f->deg - 500.0, 'g', 10)));
+        QVERIFY(std::fabs(f->rateDps - 30.0) < 1e-6);
+        QCOMPARE(f->rejected, std::size_t(3)); // the whole turn is put back on its turn, the rest rejected
+        QVERIFY(!clock::fitLocalAngle(t.data(), deg.data(), nullptr, 4, 100.0)); // all on one side
     }
 };
 

@@ -207,6 +207,49 @@ private slots:
         }
     }
 
+    void misplacedAnglesAreCleaned() {
+        // Polled angles through a loaded host at --accel 200 (issue #16): a quarter of the samples carry
+        // angles degrees to tens of degrees off, in clusters of a tenth to half a second (a reply read late,
+        // the clock model after a stall), and one 10 s stretch extrapolated at a wrong rate. Each steady
+        // segment's line through all its angles replaces those: the heading is that of the clean angles
+        // within a tenth of its sigma, not degrees away, and the estimate says how many were replaced.
+        Carousel c;
+        c.rate_hz = 100.0;
+        c.duration_s = 1200.0;
+        const double sigmaSample = units::degPerSqrtHToDegPerSqrtS(0.45) * std::sqrt(c.rate_hz);
+        noise::Random rng(16);
+        const auto clean = carousel(c, [&](double, double th, double) {
+            return earth(110.0, th) + 0.01 + sigmaSample * rng.gaussian();
+        });
+        auto bad = clean;
+        std::size_t corrupted = 0;
+        for (std::size_t i = 1000; i + 60 < bad.size();) {
+            const std::size_t len = 10 + static_cast<std::size_t>(40.0 * rng.uniform());
+            const double off = (rng.uniform() < 0.5 ? -1.0 : 1.0) * (5.0 + 55.0 * rng.uniform());
+            for (std::size_t k = i; k < i + len; ++k)
+                bad[k].table_deg = angles::wrap360(bad[k].table_deg + off);
+            corrupted += len;
+            i += len + static_cast<std::size_t>(90.0 * rng.uniform());
+        }
+        for (std::size_t k = 60000; k < 61000; ++k) // 10 s at 20 deg/s too slow, from the angle at its start
+            bad[k].table_deg = angles::wrap360(clean[60000].table_deg - 10.0 * (bad[k].t_s - bad[60000].t_s));
+        corrupted += 1000;
+        ContinuousOptions o;
+        o.latitude_deg = kLat;
+        const HeadingEstimate ec = estimateContinuous(clean, o);
+        const HeadingEstimate eb = estimateContinuous(bad, o);
+        QVERIFY2(ec.valid && eb.valid, eb.error.c_str());
+        qInfo("%.0f %% of the angles corrupted: heading %.3f deg (clean %.3f), sigma %.3f (clean %.3f)",
+              100.0 * static_cast<double>(corrupted) / static_cast<double>(bad.size()), eb.heading_deg,
+              ec.heading_deg, eb.sigma_deg, ec.sigma_deg);
+        QVERIFY(static_cast<double>(corrupted) > 0.2 * static_cast<double>(bad.size()));
+        QVERIFY2(std::fabs(headingError(eb.heading_deg, ec.heading_deg)) < 0.1 * ec.sigma_deg,
+                 qPrintable(QString::number(headingError(eb.heading_deg, ec.heading_deg))));
+        QVERIFY(eb.sigma_deg < 1.1 * ec.sigma_deg);
+        QVERIFY(hasDiagnostic(eb, "replaced by it"));
+        QVERIFY(!hasDiagnostic(ec, "replaced by it"));
+    }
+
     void steadyAccelerationFallsBackToNoRateTerms() {
         // A table accelerating slowly all the time (1 deg/s^2 from rest) passes as steady, but its rate is
         // then the time term again: the rate terms are dropped, with a diagnostic, rather than the run lost.
