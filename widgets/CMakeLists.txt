@@ -39,4 +39,5 @@ target_sources(northseek_widgets PRIVATE
     panels/plan_summary.h panels/plan_summary.cpp
     panels/serial_console.h panels/serial_console.cpp
     panels/manual_control.h panels/manual_control.cpp
+    panels/table_angle_readout.h panels/table_angle_readout.cpp
     plots/plot_export.h plots/plot_export.cpp)

@@ -7,6 +7,7 @@
 #include "widgets/compass/compass_dial.h"
 #include "widgets/panels/device_panel.h"
 #include "widgets/panels/plan_panel.h"
+#include "widgets/panels/table_angle_readout.h"
 #include "widgets/plots/allan_plot.h"
 #include "widgets/plots/heading_convergence_plot.h"
 #include "widgets/plots/rate_angle_plot.h"
@@ -202,6 +203,8 @@ void MainWindow::buildUi() {
         l->setContentsMargins(6, 0, 6, 0);
         statusBar()->addPermanentWidget(l);
     }
+    angleReadout_ = new widgets::TableAngleReadout(this);
+    statusBar()->addPermanentWidget(angleReadout_);
     statusBar()->setSizeGripEnabled(true);
 
     connect(devices_, &DevicePanel::changed, this, [this] { updatePrediction(); });

@@ -43,6 +43,7 @@ class PlanPanel;
 class RateAnglePlot;
 class RateTimePlot;
 class SerialConsole;
+class TableAngleReadout;
 } // namespace northseek::widgets
 
 class MainWindow : public QMainWindow {
@@ -176,6 +177,7 @@ private:
     QStringList pendingDeviceLog_;
     QLabel *stateLabel_ = nullptr, *positionLabel_ = nullptr, *timeLabel_ = nullptr, *rateLabel_ = nullptr,
            *droppedLabel_ = nullptr;
+    northseek::widgets::TableAngleReadout* angleReadout_ = nullptr; // a rotation's angle source (issue #16)
     QAction *startAct_ = nullptr, *pauseAct_ = nullptr, *resumeAct_ = nullptr, *abortAct_ = nullptr,
             *exportAct_ = nullptr;
     QMenu* recentMenu_ = nullptr;

@@ -11,6 +11,7 @@
 #include "widgets/i18n/event_text.h"
 #include "widgets/panels/device_panel.h"
 #include "widgets/panels/plan_panel.h"
+#include "widgets/panels/table_angle_readout.h"
 #include "widgets/plots/allan_plot.h"
 #include "widgets/plots/heading_convergence_plot.h"
 #include "widgets/plots/rate_angle_plot.h"
@@ -102,6 +103,13 @@ void MainWindow::showProgress(int position, int count, double elapsedS, double r
     positionLabel_->setText(count > 0 ? tr("position %1/%2").arg(std::min(position + 1, count)).arg(count)
                                       : tr("position –"));
     timeLabel_->setText(tr("elapsed %1 · remaining %2").arg(hms(elapsedS), hms(remainingS)));
+    // A live rotation: where its table angles come from (replays and static plans show nothing).
+    if (const auto st =
+            experiment_ ? experiment_->tableAngleStatus() : experiment::Experiment::TableAngleStatus{};
+        st.rotation)
+        angleReadout_->showStatus(st.source, st.measuredShare, st.fittedShare, st.readings, st.latencyS);
+    else
+        angleReadout_->clearStatus();
 }
 
 QString MainWindow::stateDisplayName(const QString& state) {

@@ -338,6 +338,21 @@ static QJsonObject tableAngleJson(const Sequencer& seq, const clock::ClockModel&
                               {"steps", static_cast<qint64>(m.steps())}}}};
 }
 
+Experiment::TableAngleStatus Experiment::tableAngleStatus() const {
+    TableAngleStatus st;
+    if (!seq_ || seq_->plan().scheme != Scheme::Continuous)
+        return st;
+    const Sequencer::AngleStats& a = seq_->angleStats();
+    const double all = static_cast<double>(a.measured + a.extrapolated + a.commanded);
+    st.rotation = true;
+    st.source = seq_->tableAngleSource();
+    st.measuredShare = all > 0.0 ? static_cast<double>(a.measured) / all : 0.0;
+    st.fittedShare = all > 0.0 ? static_cast<double>(a.fitted) / all : 0.0;
+    st.readings = a.readings;
+    st.latencyS = d->clockModel.ready() ? d->clockModel.latencyS() : std::nan("");
+    return st;
+}
+
 // The run is over: results into session.json, the files closed, the devices released; then finished().
 void Experiment::finish(Sequencer::State st, const QString& message) {
     d->result = seq_->lastEstimate();

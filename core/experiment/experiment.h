@@ -18,6 +18,7 @@
 #include <QString>
 #include <QStringList>
 
+#include <cmath>
 #include <memory>
 
 namespace northseek::experiment {
@@ -82,6 +83,16 @@ public:
     QJsonObject resultJson() const;  // the `analyze` JSON of result() plus "session_dir" and "state"
     QJsonObject sessionJson() const; // what session.json holds now
     bool isFinished() const;
+    // Where a rotation's table angles come from so far (issue #16): for the GUI's readout.
+    struct TableAngleStatus {
+        bool rotation = false;      // a continuous plan (nothing to show otherwise)
+        QString source;             // "measured" | "commanded" (Sequencer::tableAngleSource)
+        double measuredShare = 0.0; // of the rotating samples: angle from readings (fitted or interpolated)
+        double fittedShare = 0.0;   // of them: fitted through the readings around them
+        qint64 readings = 0;        // table readings placed on the gyro clock
+        double latencyS = std::nan(""); // the clock model's median latency, host s (NaN until it is ready)
+    };
+    TableAngleStatus tableAngleStatus() const;
     // Why the session could not be created or written ("…/samples.csv: No space left on device"); empty
     // while all is well. A write error stops the run (failed): what was written stays readable.
     QString storageError() const;

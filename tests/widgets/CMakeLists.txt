@@ -11,3 +11,5 @@ northseek_add_qtest(tst_plot_tools SOURCES tst_plot_tools.cpp LIBS northseek_wid
 # A three-axis IMU drawn (issue 17): per-axis rate traces, y's sinusoid, the bubble level, the axis count.
 northseek_add_qtest(tst_imu_views SOURCES tst_imu_views.cpp LIBS northseek_widgets northseek_live northseek_core
                     northseek_resources Qt6::Widgets)
+# The status bar's table-angle readout of a rotation (issue 16 item 6).
+northseek_add_qtest(tst_table_angle_readout SOURCES tst_table_angle_readout.cpp LIBS northseek_widgets Qt6::Widgets)
