@@ -96,6 +96,14 @@ private slots:
             model.addSamples(
                 QVector<Sample>(run.begin() + static_cast<std::ptrdiff_t>(i),
                                 run.begin() + static_cast<std::ptrdiff_t>(std::min(run.size(), i + 1000))));
+        // The last batch ends in the 270 deg dwell: the filter has settled on each axis' level there.
+        const double a = units::horizontalEarthRateDegPerS(kLat), ps = units::degToRad(kHeading + 270.0);
+        const double vertical = -units::earthRateDegPerS * std::sin(units::degToRad(kLat));
+        QVERIFY2(std::fabs(model.lastFilteredY().back() - (-a * std::sin(ps) + kBiasY)) < 0.1 * a,
+                 qPrintable(QString::number(model.lastFilteredY().back())));
+        QVERIFY2(std::fabs(model.lastFilteredZ().back() - vertical) < 0.1 * a,
+                 qPrintable(QString::number(model.lastFilteredZ().back())));
+        QVERIFY(std::fabs(model.lastFiltered().back() - (a * std::cos(ps) + 1e-4)) < 0.1 * a);
         plot.replotNow();
         QCOMPARE(plot.axisCount(), 3);
         for (int axis = 0; axis < 3; ++axis) {

@@ -446,7 +446,7 @@ void RateTimePlot::prepareData(int widthPx) {
     };
     // The IMU's y and z gyros share the rate axis with x (the same units, the Earth rate's sinusoid on x and
     // y and a constant -omega sin(lat) on z), so all of them set its range.
-    const MinMaxPyramid empty(1);
+    static const MinMaxPyramid empty(AxisChannels); // a stream without the IMU axes draws none of them
     const MinMaxPyramid& axes = d.axes ? *d.axes : empty;
     fill(d.raw, Raw, d.showRaw, scale, true);
     fillFrom(axes, d.rawY, RawY, d.showRaw && d.hasY, scale, true);
@@ -474,10 +474,9 @@ void RateTimePlot::prepareData(int widthPx) {
     // trace (bold, in the axis' hue, of which its raw trace is a light tint), or its raw one when the
     // filter is hidden.
     const bool imu = d.hasY || d.hasZ;
-    const bool byFiltered = imu && d.filtered->visible();
-    legend(d.raw, !byFiltered);
-    legend(d.rawY, d.rawY->visible() && !byFiltered);
-    legend(d.rawZ, d.rawZ->visible() && !byFiltered);
+    legend(d.raw, !imu || !d.filtered->visible());
+    legend(d.rawY, d.rawY->visible() && !d.filteredY->visible());
+    legend(d.rawZ, d.rawZ->visible() && !d.filteredZ->visible());
     legend(d.filtered, d.filtered->visible());
     legend(d.filteredY, d.filteredY->visible());
     legend(d.filteredZ, d.filteredZ->visible());
