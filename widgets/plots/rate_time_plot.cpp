@@ -503,7 +503,7 @@ void RateTimePlot::prepareData(int widthPx) {
     d.strip->axis(QCPAxis::atLeft)->setRange(padded(flo, fhi, scale * 1e-5));
     d.strip->axis(QCPAxis::atRight)->setVisible(d.hasTemp);
     d.strip->axis(QCPAxis::atRight)->setRange(padded(tlo, thi, 0.5));
-    detail::orderLegend(p, {d.raw, d.rawY, d.rawZ, d.filtered, d.filteredY, d.filteredZ, d.angle, d.temp,
+    detail::orderLegend(p, {d.raw, d.filtered, d.rawY, d.filteredY, d.rawZ, d.filteredZ, d.angle, d.temp,
                             d.phaseLegend[1], d.phaseLegend[2], d.phaseLegend[3]});
     QCPAxis* const yAxes[4] = {p->yAxis, p->yAxis2, d.strip->axis(QCPAxis::atLeft),
                                d.strip->axis(QCPAxis::atRight)};
