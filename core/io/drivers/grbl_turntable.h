@@ -5,6 +5,8 @@
 #include "core/io/codecs/grbl.h"
 #include "core/io/drivers/turntable_driver.h"
 
+#include <limits>
+
 namespace northseek::io {
 
 class GrblTurntable final : public TurntableDriver {
@@ -40,7 +42,9 @@ private:
     bool awaitingFirstStatus_ = false;
     bool statusOutstanding_ = false;
     QElapsedTimer sinceStatusQuery_;
-    double statusSentHostS_ = 0.0; // host time the outstanding '?' went out (NaN: not known)
+    // Host time the outstanding '?' went out (NaN: not known, as before the first: a report that answers no
+    // poll of ours, e.g. during the identification, must not be timed from 0).
+    double statusSentHostS_ = std::numeric_limits<double>::quiet_NaN();
     bool resetAfterHold_ = false;
     bool homingEnabled_ = true; // $22, from $$
     int lastError_ = 0;         // the last error:N a command got

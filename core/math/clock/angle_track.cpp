@@ -134,8 +134,35 @@ std::optional<double> AngleTrack::extrapolate(double tS, double aheadS) const {
     const Point& a = *(hi - 1);
     if (tS - a.t > aheadS)
         return std::nullopt;
-    const double rate = rateEndingAt(static_cast<std::size_t>(hi - 1 - pts_.begin()));
-    return a.deg + (std::isfinite(rate) ? rate : 0.0) * (tS - a.t);
+    // From the readings of the last few seconds up to it, robustly: the median of their consecutive steps'
+    // rates, and the median of their angles carried to a.t at that rate. Ten seconds ahead of a reading (a
+    // host stall at --accel 200) on the rate of the last two, or from a last reading that is itself off,
+    // were degrees to tens of degrees wrong for every sample of the hole.
+    const auto k = static_cast<std::size_t>(hi - 1 - pts_.begin());
+    std::size_t j = k;
+    while (j > 0 && k - j < 32 && a.t - pts_[j - 1].t <= kRobustBaselineS &&
+           pts_[j].t - pts_[j - 1].t <= maxGapS_)
+        --j;
+    if (k - j < 4) {
+        const double rate = rateEndingAt(k);
+        return a.deg + (std::isfinite(rate) ? rate : 0.0) * (tS - a.t);
+    }
+    std::vector<double> v;
+    for (std::size_t i = j + 1; i <= k; ++i)
+        if (pts_[i].t > pts_[i - 1].t)
+            v.push_back((pts_[i].deg - pts_[i - 1].deg) / (pts_[i].t - pts_[i - 1].t));
+    auto median = [](std::vector<double>& x) {
+        auto mid = x.begin() + static_cast<long>(x.size() / 2);
+        std::nth_element(x.begin(), mid, x.end());
+        return *mid;
+    };
+    if (v.empty())
+        return a.deg;
+    const double rate = median(v);
+    v.clear();
+    for (std::size_t i = j; i <= k; ++i)
+        v.push_back(pts_[i].deg + rate * (a.t - pts_[i].t));
+    return median(v) + rate * (tS - a.t);
 }
 
 double AngleTrack::lastTimeS() const {

@@ -64,8 +64,10 @@ public:
     // readings within maxHalfWindowS, or across a hole longer than maxGapS inside the window.
     std::optional<LocalAngleFit> fittedAt(double tS, double halfWindowS, double maxHalfWindowS,
                                           std::size_t minEachSide) const;
-    // The angle at tS from the reading at or before it and the rate ending there, for at most
-    // aheadS past that reading: past the last reading, or inside a hole too long to interpolate across.
+    // The angle at tS from the readings of the 3 s up to the one at or before it (the medians of their
+    // steps' rates and of their angles carried on at that rate; the rate ending there when fewer than five),
+    // for at most aheadS past that reading: past the last reading, or inside a hole too long to interpolate
+    // across.
     std::optional<double> extrapolate(double tS, double aheadS) const;
     // Gyro time of the newest reading (NaN when none).
     double lastTimeS() const;
@@ -83,6 +85,7 @@ private:
     };
     double rateEndingAt(std::size_t k) const;
     static constexpr double baselineS = 1.0;
+    static constexpr double kRobustBaselineS = 3.0; // extrapolate: the readings it takes the rate from
     double maxGapS_;
     std::deque<Point> pts_;
     std::size_t count_ = 0;
