@@ -2930,6 +2930,29 @@ Nordsuche mit einem MEMS-Gyroskop auf einem Drehtisch.</translation>
     </message>
 </context>
 <context>
+    <name>northseek::widgets::TableAngleReadout</name>
+    <message>
+        <source>clock latency %1 ms</source>
+        <translation>Uhrlatenz %1 ms</translation>
+    </message>
+    <message>
+        <source>clock latency –</source>
+        <translation>Uhrlatenz –</translation>
+    </message>
+    <message>
+        <source>table angle: commanded · %1</source>
+        <translation>Tischwinkel: vorgegeben · %1</translation>
+    </message>
+    <message>
+        <source>table angle: measured %1 % · %2</source>
+        <translation>Tischwinkel: gemessen %1 % · %2</translation>
+    </message>
+    <message>
+        <source>Rotating samples whose table angle came from the turntable&apos;s position replies: %1 % (fitted through the replies around them: %2 %), %3 replies placed on the gyro clock. The clock model&apos;s latency is how far behind the freshest arrivals a gyro sample typically reaches the computer.</source>
+        <translation>Messwerte während der Drehung, deren Tischwinkel aus den Positionsantworten des Drehtischs stammt: %1 % (durch die Antworten um sie herum angepasst: %2 %), %3 Antworten auf die Gyro-Uhr gelegt. Die Latenz des Uhrmodells gibt an, wie weit hinter den frühesten Ankünften ein Gyro-Messwert den Rechner typischerweise erreicht.</translation>
+    </message>
+</context>
+<context>
     <name>northseek::widgets::UiLanguage</name>
     <message>
         <source>System</source>

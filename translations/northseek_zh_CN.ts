@@ -2930,6 +2930,29 @@ North finding with a MEMS gyroscope on a turntable.</source>
     </message>
 </context>
 <context>
+    <name>northseek::widgets::TableAngleReadout</name>
+    <message>
+        <source>clock latency %1 ms</source>
+        <translation>时钟延迟 %1 ms</translation>
+    </message>
+    <message>
+        <source>clock latency –</source>
+        <translation>时钟延迟 –</translation>
+    </message>
+    <message>
+        <source>table angle: commanded · %1</source>
+        <translation>转台角度：指令值 · %1</translation>
+    </message>
+    <message>
+        <source>table angle: measured %1 % · %2</source>
+        <translation>转台角度：实测 %1 % · %2</translation>
+    </message>
+    <message>
+        <source>Rotating samples whose table angle came from the turntable&apos;s position replies: %1 % (fitted through the replies around them: %2 %), %3 replies placed on the gyro clock. The clock model&apos;s latency is how far behind the freshest arrivals a gyro sample typically reaches the computer.</source>
+        <translation>旋转期间转台角度来自转台位置应答的样本：%1 %（由其前后的应答拟合：%2 %），已将 %3 个应答置于陀螺时钟上。时钟模型的延迟表示陀螺样本通常比最早到达的样本晚多久到达计算机。</translation>
+    </message>
+</context>
+<context>
     <name>northseek::widgets::UiLanguage</name>
     <message>
         <source>System</source>
