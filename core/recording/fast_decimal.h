@@ -15,6 +15,30 @@
 
 namespace northseek::recording::detail {
 
+// Powers of ten exact in a double (up to 1e22) and in 64 bits (up to 1e19), shared by the readers below.
+inline constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+                                    1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+inline constexpr std::uint64_t kTens[] = {1ULL,
+                                          10ULL,
+                                          100ULL,
+                                          1000ULL,
+                                          10000ULL,
+                                          100000ULL,
+                                          1000000ULL,
+                                          10000000ULL,
+                                          100000000ULL,
+                                          1000000000ULL,
+                                          10000000000ULL,
+                                          100000000000ULL,
+                                          1000000000000ULL,
+                                          10000000000000ULL,
+                                          100000000000000ULL,
+                                          1000000000000000ULL,
+                                          10000000000000000ULL,
+                                          100000000000000000ULL,
+                                          1000000000000000000ULL,
+                                          10000000000000000000ULL};
+
 // mant / 10^k, correctly rounded, for a mantissa beyond Clinger's 2^53 (17 to 19 digits, as
 // "25199.992000000002" of a recorder's t_s) and k <= 22; false when it cannot tell (the caller asks
 // std::from_chars). The quotient in double arithmetic (two roundings) is within about one ulp of the exact
@@ -25,30 +49,8 @@ namespace northseek::recording::detail {
 inline bool roundedQuotient(std::uint64_t mant, int k, double& out) {
 #if defined(__SIZEOF_INT128__)
     __extension__ typedef unsigned __int128 Wide;
-    static constexpr double pow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
-                                       1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
-    static constexpr std::uint64_t tens[] = {1ULL,
-                                             10ULL,
-                                             100ULL,
-                                             1000ULL,
-                                             10000ULL,
-                                             100000ULL,
-                                             1000000ULL,
-                                             10000000ULL,
-                                             100000000ULL,
-                                             1000000000ULL,
-                                             10000000000ULL,
-                                             100000000000ULL,
-                                             1000000000000ULL,
-                                             10000000000000ULL,
-                                             100000000000000ULL,
-                                             1000000000000000ULL,
-                                             10000000000000000ULL,
-                                             100000000000000000ULL,
-                                             1000000000000000000ULL,
-                                             10000000000000000000ULL};
-    const Wide scale = k <= 19 ? Wide(tens[k]) : Wide(tens[19]) * tens[k - 19]; // 10^k exactly
-    const double guess = static_cast<double>(mant) / pow10[k];
+    const Wide scale = k <= 19 ? Wide(kTens[k]) : Wide(kTens[19]) * kTens[k - 19]; // 10^k exactly
+    const double guess = static_cast<double>(mant) / kPow10[k];
     std::uint64_t guessBits = 0;
     std::memcpy(&guessBits, &guess, sizeof guess);
     for (std::uint64_t b : {guessBits, guessBits - 1, guessBits + 1}) {
@@ -105,24 +107,6 @@ inline std::uint64_t digitsValue(const char* s, unsigned n) {
 // row; this does not. The same mantissa and power of ten as fastDecimal, so the same double. nullptr for
 // anything else (fastDecimal then reads it). The 24 bytes at p must be readable.
 inline const char* shortDecimal(const char* p, double& out) {
-    static constexpr double pow10[] = {1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
-                                       1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
-    static constexpr std::uint64_t tens[] = {1ULL,
-                                             10ULL,
-                                             100ULL,
-                                             1000ULL,
-                                             10000ULL,
-                                             100000ULL,
-                                             1000000ULL,
-                                             10000000ULL,
-                                             100000000ULL,
-                                             1000000000ULL,
-                                             10000000000ULL,
-                                             100000000000ULL,
-                                             1000000000000ULL,
-                                             10000000000000ULL,
-                                             100000000000000ULL,
-                                             1000000000000000ULL};
     const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p));
     const __m128i d = _mm_sub_epi8(v, _mm_set1_epi8('0'));
     const __m128i isDigit = _mm_cmpeq_epi8(_mm_min_epu8(d, _mm_set1_epi8(9)), d); // '0'..'9' as unsigned
@@ -137,8 +121,8 @@ inline const char* shortDecimal(const char* p, double& out) {
     const char* s = p + neg;
     const unsigned whole = dotIn ? static_cast<unsigned>(__builtin_ctz(dotIn)) : len;
     const unsigned frac = dotIn ? len - whole - 1 : 0;
-    const std::uint64_t mant = digitsValue(s, whole) * tens[frac] + digitsValue(s + whole + 1, frac);
-    const double x = static_cast<double>(mant) / pow10[frac]; // mant < 10^15 < 2^53: Clinger's exact case
+    const std::uint64_t mant = digitsValue(s, whole) * kTens[frac] + digitsValue(s + whole + 1, frac);
+    const double x = static_cast<double>(mant) / kPow10[frac]; // mant < 10^15 < 2^53: Clinger's exact case
     out = neg ? -x : x;
     return s + len;
 }
@@ -150,8 +134,6 @@ inline const char* shortDecimal(const char* p, double& out) {
 // of the number, or nullptr when the fast path does not apply (more significant digits, an exponent, no
 // digits, nan, inf): the caller then asks std::from_chars.
 inline const char* fastDecimal(const char* p, const char* e, double& out) {
-    static constexpr double pow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
-                                       1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
     constexpr std::uint64_t exactMantissa = std::uint64_t(1) << 53;
 #if defined(__SSE2__) && defined(__GNUC__)
     if (e - p >= 24)
@@ -193,7 +175,7 @@ inline const char* fastDecimal(const char* p, const char* e, double& out) {
         return nullptr;
     double v = 0.0;
     if (mant <= exactMantissa)
-        v = static_cast<double>(mant) / pow10[frac];
+        v = static_cast<double>(mant) / kPow10[frac];
     else if (!roundedQuotient(mant, frac, v))
         return nullptr;
     out = neg ? -v : v;

@@ -1,4 +1,5 @@
 #include "core/math/clock/local_angle_fit.h"
+#include "core/math/robust.h"
 
 #include <Eigen/Dense>
 
@@ -11,16 +12,10 @@ namespace northseek::clock {
 
 namespace {
 
-double median(std::vector<double> v) {
-    if (v.empty())
-        return 0.0;
-    auto mid = v.begin() + static_cast<long>(v.size() / 2);
-    std::nth_element(v.begin(), mid, v.end());
-    return *mid;
-}
+using robust::kBiweight;
+using robust::median;
 
-constexpr double kBiweight = 4.685; // Tukey's constant: 95 % efficiency when the errors are Gaussian
-constexpr double kMad = 1.4826;     // median |residual| -> standard deviation, Gaussian errors
+constexpr double kMad = 1.4826; // median |residual| -> standard deviation, Gaussian errors
 // Below this the readings' scatter is their quantization (GRBL reports 0.001 deg) and what a quadratic
 // cannot follow of the drive's ripple over the window: a smaller scale would reject readings for those.
 constexpr double kScaleFloorDeg = 0.01;

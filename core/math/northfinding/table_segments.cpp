@@ -1,5 +1,6 @@
 #include "core/math/northfinding/table_segments.h"
 #include "core/math/angles.h"
+#include "core/math/robust.h"
 #include "core/math/units.h"
 
 #include <Eigen/Dense>
@@ -11,13 +12,8 @@ namespace northseek::northfinding::detail {
 
 namespace {
 
-double median(std::vector<double> v) {
-    if (v.empty())
-        return 0.0;
-    auto mid = v.begin() + static_cast<long>(v.size() / 2);
-    std::nth_element(v.begin(), mid, v.end());
-    return *mid;
-}
+using robust::kBiweight;
+using robust::median;
 
 // The scale of the angles' errors from the lower quartile of |residual| (0.3186 sigma for Gaussian errors),
 // not the median: through a loaded host at --accel 200 nearly half the angles of a stretch can be wrong, and
@@ -38,7 +34,6 @@ constexpr std::size_t kMinBlocks = 5; // blocks a steady segment needs
 // else on the way (a cluster of wrong angles, a hole) is bridged, and the run's fit sorts it out.
 constexpr std::size_t kReversalBlocks = 3;
 constexpr double kMinRateDps = 0.05;    // slower is not a rotation
-constexpr double kBiweight = 4.685;     // Tukey's constant: 95 % efficiency on Gaussian errors
 constexpr double kScaleFloorDeg = 0.02; // below: the angles' quantization and the drive's own wobble
 constexpr double kSteadyRunS = 1.0;     // a segment's ramp ends where its angles stay on the fit this long
 constexpr double kMaxOffShare = 0.7;    // more off the fit than this: not one steady turning
