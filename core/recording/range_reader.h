@@ -45,41 +45,21 @@ public:
     // f(std::string_view line, std::uint64_t lineStart) -> bool (false: stop) for each line of the range,
     // without its '\n' (a '\r' stays); the range's last line may lack the '\n'. False on a read error.
     template <class F> bool lines(F&& f) {
-        std::size_t len = 0;        // bytes held in buf_
-        std::uint64_t base = from_; // file offset of buf_[0]
-        while (true) {
-            const std::uint64_t next = base + len;
-            if (next < to_) {
-                if (len == buf_.size()) // one line longer than the buffer: hold all of it
-                    buf_.resize(buf_.size() * 2);
-                const long long got =
-                    readAt(buf_.data() + len, std::min<std::uint64_t>(buf_.size() - len, to_ - next), next);
-                if (got <= 0)
-                    return false;
-                len += static_cast<std::size_t>(got);
-            }
-            const bool last = base + len >= to_;
-            const char* const b = buf_.data();
+        return wholeLines([&](const char* b, std::size_t n, std::uint64_t at) {
             const char* p = b;
-            const char* const e = b + len;
+            const char* const e = b + n;
             while (const char* nl =
                        static_cast<const char*>(std::memchr(p, '\n', static_cast<std::size_t>(e - p)))) {
                 if (!f(std::string_view(p, static_cast<std::size_t>(nl - p)),
-                       base + static_cast<std::uint64_t>(p - b)))
-                    return true;
+                       at + static_cast<std::uint64_t>(p - b)))
+                    return false;
                 p = nl + 1;
             }
-            if (last) {
-                if (p < e)
-                    f(std::string_view(p, static_cast<std::size_t>(e - p)),
-                      base + static_cast<std::uint64_t>(p - b));
-                return true;
-            }
-            const std::size_t used = static_cast<std::size_t>(p - b);
-            std::memmove(buf_.data(), p, len - used);
-            len -= used;
-            base += used;
-        }
+            if (p < e) // only the range's last piece can end without its '\n'
+                f(std::string_view(p, static_cast<std::size_t>(e - p)),
+                  at + static_cast<std::uint64_t>(p - b));
+            return true;
+        });
     }
 
     // g(const char* data, std::size_t n, std::uint64_t offset) -> bool (false: stop) on consecutive pieces of
